@@ -1,13 +1,15 @@
-// Throughput of the Allan family (gyrolab/reduction/allan) on one core: a gyro's rate record
-// of N samples (white rate noise on a bias, integrated to N + 1 angle points), octave grid of
-// each statistic's Stable32 τ range. Counters:
+// Throughput of the Allan family (gyrolab/reduction/allan): a gyro's rate record of N samples
+// (white rate noise on a bias, integrated to N + 1 angle points), octave grid of each statistic's
+// Stable32 τ range. Counters:
 //   sample_tau_per_s  N × (number of τ) / wall time (the figure of ../shared/design/
 //                     performance-notes.md: a plain one-pass-per-τ kernel does 1.3-1.6e9)
 //   terms_per_s       stencil terms of the definition / wall time (Σ over τ of the term
 //                     count; MTOTDEV/HTOTDEV: 6m per subsequence, of which the kernel evaluates
 //                     half by symmetry; Thêo1: m/2 per row)
 // The PhaseSeries (validation, and for MDEV/TDEV its prefix sums) is prepared outside the
-// timed loop; BM_AllanPrefixSums and BM_AllanMdevFromScratch time that preparation.
+// timed loop; BM_AllanPrefixSums and BM_AllanMdevFromScratch time that preparation. Every
+// statistic takes a second argument, the threads of the fused pass (0: every core), e.g.
+// --benchmark_filter='BM_AllanOadev/n:100000000/threads:1/' for one core.
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "gyrolab/reduction/allan/deviations.h"
+#include "gyrolab/reduction/allan/kernels.h"
 #include "gyrolab/reduction/allan/tau_grid.h"
 
 namespace gyrolab::reduction::allan {
@@ -70,9 +73,21 @@ void SetCounters(benchmark::State& state, std::size_t n, const std::vector<Allan
       benchmark::Counter(terms, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// Sets the fused pass's threads from the benchmark's second argument for its lifetime.
+class ThreadsFromArgument {
+ public:
+  explicit ThreadsFromArgument(const benchmark::State& state) {
+    detail::SetFusedPassThreads(static_cast<std::size_t>(state.range(1)));
+  }
+  ~ThreadsFromArgument() { detail::SetFusedPassThreads(0); }
+  ThreadsFromArgument(const ThreadsFromArgument&) = delete;
+  ThreadsFromArgument& operator=(const ThreadsFromArgument&) = delete;
+};
+
 // One statistic on the octave grid of N rate samples (N + 1 phase points).
 void RunOctave(benchmark::State& state, Statistic statistic) {
   const auto n = static_cast<std::size_t>(state.range(0));
+  const ThreadsFromArgument threads(state);
   const PhaseSeries& series = Series(n);
   const std::vector<int> m = AveragingFactors(TauGrid::kOctave, statistic, series.size());
   if (statistic == Statistic::kMdev || statistic == Statistic::kTdev ||
@@ -102,6 +117,7 @@ void BM_AllanTheo1(benchmark::State& s) { RunOctave(s, Statistic::kTheo1); }
 // The seven O(N) statistics in one call (one fused pass for their shared stencils).
 void BM_AllanSevenStatisticsFused(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
+  const ThreadsFromArgument threads(state);
   const PhaseSeries& series = Series(n);
   std::vector<AllanRequest> requests;
   for (Statistic s : {Statistic::kAdev, Statistic::kOadev, Statistic::kMdev, Statistic::kTdev,
@@ -159,25 +175,36 @@ void BM_AllanPhaseFromFrequency(benchmark::State& state) {
 constexpr std::int64_t k1e6 = 1'000'000;
 constexpr std::int64_t k1e8 = 100'000'000;
 
-// The O(N) statistics at N = 1e6 and 1e8.
+// The O(N) statistics at N = 1e6 (every core) and 1e8 (one core, two cores, every core).
+#define GYROLAB_ALLAN_FUSED(fn)          \
+  BENCHMARK(fn)                          \
+      ->ArgNames({"n", "threads"})       \
+      ->ArgsProduct({{k1e6}, {0}})       \
+      ->ArgsProduct({{k1e8}, {1, 2, 0}}) \
+      ->Unit(benchmark::kMillisecond)    \
+      ->UseRealTime()
+GYROLAB_ALLAN_FUSED(BM_AllanOadev);
+GYROLAB_ALLAN_FUSED(BM_AllanAdev);
+GYROLAB_ALLAN_FUSED(BM_AllanMdev);
+GYROLAB_ALLAN_FUSED(BM_AllanTdev);
+GYROLAB_ALLAN_FUSED(BM_AllanHdev);
+GYROLAB_ALLAN_FUSED(BM_AllanOhdev);
+GYROLAB_ALLAN_FUSED(BM_AllanTotdev);
+GYROLAB_ALLAN_FUSED(BM_AllanSevenStatisticsFused);
 #define GYROLAB_ALLAN_LINEAR(fn) \
   BENCHMARK(fn)->Arg(k1e6)->Arg(k1e8)->Unit(benchmark::kMillisecond)->UseRealTime()
-GYROLAB_ALLAN_LINEAR(BM_AllanOadev);
-GYROLAB_ALLAN_LINEAR(BM_AllanAdev);
-GYROLAB_ALLAN_LINEAR(BM_AllanMdev);
-GYROLAB_ALLAN_LINEAR(BM_AllanTdev);
-GYROLAB_ALLAN_LINEAR(BM_AllanHdev);
-GYROLAB_ALLAN_LINEAR(BM_AllanOhdev);
-GYROLAB_ALLAN_LINEAR(BM_AllanTotdev);
-GYROLAB_ALLAN_LINEAR(BM_AllanSevenStatisticsFused);
 GYROLAB_ALLAN_LINEAR(BM_AllanPrefixSums)->Iterations(3);
 GYROLAB_ALLAN_LINEAR(BM_AllanMdevFromScratch)->Iterations(3);
 GYROLAB_ALLAN_LINEAR(BM_AllanPhaseFromFrequency)->Iterations(3);
 
 // The O(N·m) statistics (octave grid up to their Stable32 limit): N = 1e4 and 1e5; at 1e6 the
 // largest τ alone costs ~1e11-1e12 terms.
-#define GYROLAB_ALLAN_QUADRATIC(fn) \
-  BENCHMARK(fn)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond)->UseRealTime()
+#define GYROLAB_ALLAN_QUADRATIC(fn)           \
+  BENCHMARK(fn)                               \
+      ->ArgNames({"n", "threads"})            \
+      ->ArgsProduct({{10'000, 100'000}, {0}}) \
+      ->Unit(benchmark::kMillisecond)         \
+      ->UseRealTime()
 GYROLAB_ALLAN_QUADRATIC(BM_AllanMtotdev);
 GYROLAB_ALLAN_QUADRATIC(BM_AllanHtotdev);
 GYROLAB_ALLAN_QUADRATIC(BM_AllanTheo1);

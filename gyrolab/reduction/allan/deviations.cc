@@ -3,11 +3,17 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <utility>
+
+#if defined(__linux__)
+#include <sched.h>
+#endif
 
 #include <fmt/format.h>
 
@@ -26,11 +32,25 @@ namespace {
 
 using detail::CompensatedSum;
 
-// Terms per tile of the fused pass: 4096 doubles = 32 KiB per stream, so the few tens of
-// streams of an octave grid stay in L2 while every τ consumes its tile.
+// Terms per tile of the fused pass's tiled traversal: 4096 doubles = 32 KiB per stream, so the
+// streams of the τ below the column thresholds stay in L1/L2 while every τ consumes its tile.
 constexpr std::size_t kTile = 4096;
-// Fixed decomposition of the fused pass (see RunFusedPass): results never depend on threads.
-constexpr std::size_t kFusedBlocks = 64;
+// τ with m ≥ these (and m a multiple of kColumnCell) are traversed by columns (see RunColumns):
+// their streams lie too far apart for one tile to share a cache, and would each read x from
+// memory again. The prefix sums with their low parts (12 bytes per point, a heavier kernel)
+// gain only from m = 2^17 on (measured).
+constexpr std::size_t kByColumnsMinM = std::size_t{1} << 14;
+constexpr std::size_t kPrefixByColumnsMinM = std::size_t{1} << 17;
+// Terms per cell of the column traversal: every job traversed by columns is summed over the
+// kColumnCell-aligned term ranges, whatever its chain.
+constexpr std::size_t kColumnCell = 256;
+// Bytes of a chain's ring (see RunColumns): it must stay in L2 (1 MiB per core on the project's
+// machines) beside the streams in flight. Its columns are copied as wide as this allows, up to
+// kTile terms: wide copies stream from memory ~4× faster than 2 KiB pieces. (Eight octaves
+// need 257 or 385 columns and get the narrowest, kColumnCell.)
+constexpr std::size_t kRingBytes = std::size_t{512} << 10;
+// Columns are prefetched this many columns before they are copied.
+constexpr std::size_t kColumnPrefetch = 4;
 // Below this many (tile, τ) pairs the pass runs on one thread.
 constexpr std::size_t kParallelMinTileJobs = 4096;
 std::atomic<std::size_t> fused_pass_threads{0};
@@ -45,13 +65,21 @@ enum class Stencil {
   kThirdOfPrefixHi,  // same on hi alone, where lo cannot matter (PrefixHiSuffices)
 };
 
-// One (stencil, m) of the fused pass: its term count and running sum of squares.
+// One (stencil, m) of the fused pass: its term count and (once run) its sum of squares.
 struct FusedJob {
   Stencil stencil;
   std::size_t m;
   std::size_t count;
-  CompensatedSum sum;
+  double sum = 0;
 };
+
+// Whether the job is traversed by columns. A property of the job alone, so that every job is
+// summed over the same cells whatever the other jobs of the call.
+bool ByColumns(const FusedJob& job) {
+  const std::size_t min_m =
+      job.stencil == Stencil::kThirdOfPrefix ? kPrefixByColumnsMinM : kByColumnsMinM;
+  return job.m >= min_m && job.m % kColumnCell == 0;
+}
 
 bool UsesPrefixSums(Statistic s) {
   return s == Statistic::kMdev || s == Statistic::kTdev || s == Statistic::kMtotdev ||
@@ -103,23 +131,41 @@ double TotdevSumGeneral(std::span<const double> x, std::size_t m) {
   return total.total();
 }
 
-// Evaluates `jobs` (m[j] of one stencil) over terms [t0, t0 + len) into sums[j].
-void RunChain(Stencil stencil, std::span<const double> x, const detail::PrefixSums* prefix,
-              std::size_t t0, const std::size_t* m, std::size_t jobs, std::size_t len,
+// The arrays a stencil reads: x, or the prefix sums' hi (and lo).
+struct Sources {
+  const double* values;  // x or hi
+  const float* low;      // lo (kThirdOfPrefix only), else nullptr
+  std::size_t size;      // elements of values (and low)
+};
+
+Sources SourcesOf(Stencil stencil, std::span<const double> x, const detail::PrefixSums* prefix) {
+  switch (stencil) {
+    case Stencil::kSecond:
+    case Stencil::kThird:
+      return {x.data(), nullptr, x.size()};
+    case Stencil::kThirdOfPrefix:
+      return {prefix->hi.data(), prefix->lo.data(), prefix->hi.size()};
+    case Stencil::kThirdOfPrefixHi:
+      return {prefix->hi.data(), nullptr, prefix->hi.size()};
+  }
+  return {nullptr, nullptr, 0};
+}
+
+// Evaluates `jobs` chained jobs of one stencil over `count` terms from the given streams into
+// sums[j].
+void RunChain(Stencil stencil, const detail::ChainStreams<double>& values,
+              const detail::ChainStreams<float>& low, std::size_t jobs, std::size_t count,
               double* sums) {
   switch (stencil) {
     case Stencil::kSecond:
-      detail::SumSquaresSecondDifferenceChain(x.data() + t0, m, jobs, len, sums);
+      detail::SumSquaresSecondDifferenceChain(values, jobs, count, sums);
       break;
     case Stencil::kThird:
-      detail::SumSquaresThirdDifferenceChain(x.data() + t0, m, jobs, len, sums);
+    case Stencil::kThirdOfPrefixHi:
+      detail::SumSquaresThirdDifferenceChain(values, jobs, count, sums);
       break;
     case Stencil::kThirdOfPrefix:
-      detail::SumSquaresThirdDifferenceOfPrefixChain(prefix->hi.data() + t0, prefix->lo.data() + t0,
-                                                     m, jobs, len, sums);
-      break;
-    case Stencil::kThirdOfPrefixHi:
-      detail::SumSquaresThirdDifferenceChain(prefix->hi.data() + t0, m, jobs, len, sums);
+      detail::SumSquaresThirdDifferenceOfPrefixChain(values, low, jobs, count, sums);
       break;
   }
 }
@@ -153,29 +199,201 @@ bool PrefixHiSuffices(const detail::PrefixSums& prefix, std::size_t m, std::size
   return 2.0 * delta <= kPrefixHiTolerance * rms;
 }
 
-// Runs every job over its term range, tile by tile: each tile of every τ is consumed while
-// the streams it shares with the other τ are in cache. Jobs of one stencil whose m double
-// (an octave grid) run as chains that load each shared stream once. `jobs` is sorted by
-// (stencil, m).
+// A run of jobs of one stencil and one traversal whose m double: evaluated together, so that
+// the streams they share are loaded once.
+struct Chain {
+  Stencil stencil;
+  bool by_columns;
+  std::size_t first;  // index of its first job
+  std::size_t size;
+  std::size_t m[detail::kMaxChain];
+  std::size_t count[detail::kMaxChain];  // falling: m rises
+};
+
+// The jobs of a chain with a whole cell [c, c + width) left: a prefix of the chain.
+std::size_t WholeJobs(const Chain& chain, std::size_t c, std::size_t width) {
+  std::size_t whole = 0;
+  while (whole < chain.size && c + width <= chain.count[whole]) ++whole;
+  return whole;
+}
+
+// What one thread of the fused pass owns: its sums (exact, so threads can merge them in any
+// order) and the rings of the column traversal.
+struct FusedWorker {
+  std::vector<detail::ExactSum> sums;  // per job
+  std::vector<double> ring;
+  std::vector<float> ring_low;
+};
+
+// Tiled traversal of the chains with m < kByColumnsMinM, tiles [first_tile, end_tile): each
+// tile of every τ is consumed while the streams it shares with the other τ are in cache.
+void RunTiles(std::span<const Chain> chains, std::span<const double> x,
+              const detail::PrefixSums* prefix, std::size_t first_tile, std::size_t end_tile,
+              FusedWorker& worker) {
+  double sums[detail::kMaxChain];
+  // The farthest stream of the tiled chains, per array: its next tile comes from memory, and
+  // is prefetched one tile ahead (the hardware prefetcher alone leaves the kernels waiting:
+  // 10-15% measured).
+  std::size_t lead_x = 0;
+  std::size_t lead_prefix = 0;
+  bool with_low = false;
+  for (const Chain& chain : chains) {
+    if (chain.by_columns) continue;
+    const std::size_t lead = (chain.stencil == Stencil::kSecond ? 2 : 3) * chain.m[chain.size - 1];
+    if (chain.stencil == Stencil::kSecond || chain.stencil == Stencil::kThird) {
+      lead_x = std::max(lead_x, lead);
+    } else {
+      lead_prefix = std::max(lead_prefix, lead);
+      with_low = with_low || chain.stencil == Stencil::kThirdOfPrefix;
+    }
+  }
+  auto prefetch = [](const auto* data, std::size_t size, std::size_t from, std::size_t step) {
+    for (std::size_t e = from; e < std::min(size, from + kTile); e += step)
+      __builtin_prefetch(data + e);
+  };
+  for (std::size_t tile = first_tile; tile < end_tile; ++tile) {
+    const std::size_t t0 = tile * kTile;
+    if (lead_x > 0) prefetch(x.data(), x.size(), t0 + kTile + lead_x, 8);
+    if (lead_prefix > 0) {
+      prefetch(prefix->hi.data(), prefix->hi.size(), t0 + kTile + lead_prefix, 8);
+      if (with_low) prefetch(prefix->lo.data(), prefix->lo.size(), t0 + kTile + lead_prefix, 16);
+    }
+    for (const Chain& chain : chains) {
+      if (chain.by_columns || t0 >= chain.count[0]) continue;
+      const Sources src = SourcesOf(chain.stencil, x, prefix);
+      auto run = [&](std::size_t j0, std::size_t n_jobs, std::size_t count) {
+        const detail::ChainStreams<float> low =
+            src.low != nullptr ? detail::StreamsOf(src.low + t0, &chain.m[j0], n_jobs)
+                               : detail::ChainStreams<float>{};
+        RunChain(chain.stencil, detail::StreamsOf(src.values + t0, &chain.m[j0], n_jobs), low,
+                 n_jobs, count, sums);
+        for (std::size_t j = 0; j < n_jobs; ++j) worker.sums[chain.first + j0 + j].Add(sums[j]);
+      };
+      // The jobs with the whole tile left together, then each other τ up to its last term.
+      const std::size_t whole = WholeJobs(chain, t0, kTile);
+      if (whole > 0) run(0, whole, kTile);
+      for (std::size_t j = whole; j < chain.size && t0 < chain.count[j]; ++j)
+        run(j, 1, chain.count[j] - t0);
+    }
+  }
+}
+
+// The columns (in units of M = m[0]) a chain reads beyond its term: 2^G (second difference,
+// x[i + 2m]) or 3·2^(G−1) (third differences, x[i + 3m]) for its longest m = 2^(G−1)·M.
+std::size_t ColumnSpan(const Chain& chain) {
+  const std::size_t top = std::size_t{1} << (chain.size - 1);
+  return chain.stencil == Stencil::kSecond ? 2 * top : 3 * top;
+}
+
+// Terms per copied column of a chain: a power of two in [kColumnCell, kTile] dividing M whose
+// ring of ColumnSpan + 1 columns fits kRingBytes.
+std::size_t ColumnWidth(const Chain& chain) {
+  const std::size_t slots = ColumnSpan(chain) + 1;
+  const std::size_t bytes = chain.stencil == Stencil::kThirdOfPrefix ? 12 : 8;
+  std::size_t width = kTile;
+  while (width > kColumnCell && (slots * width * bytes > kRingBytes || chain.m[0] % width != 0))
+    width /= 2;
+  return width;
+}
+
+// Column traversal of one chain with m[0] = M ≥ kByColumnsMinM, strips [first_strip,
+// end_strip) of W = ColumnWidth terms. Every m of the chain is a multiple of M, so the terms
+// i = s·W + k·M + r (strip s, column k, r < W) read x only at cells of the same strip:
+// x[s·W + (k + a)·M + r] with a = 0, 2^j, 3·2^j. Walking one strip down its columns, the cell
+// of column k + a is read at steps k, k + a − 2^j, ... and nowhere else, so the strip's last
+// ColumnSpan + 1 cells, copied into a ring (contiguous: no cache-set conflicts from the stride
+// M), hold everything the chain reads, and x is read from memory once per chain instead of
+// once per distinct offset. Each step sums kColumnCell-aligned term ranges, whatever W and M,
+// and the sums are added exactly: the result is that of any other traversal over the same
+// cells.
+void RunColumns(const Chain& chain, std::span<const double> x, const detail::PrefixSums* prefix,
+                std::size_t first_strip, std::size_t end_strip, FusedWorker& worker) {
+  const std::size_t w = ColumnWidth(chain);
+  const Sources src = SourcesOf(chain.stencil, x, prefix);
+  const std::size_t big_m = chain.m[0];
+  const std::size_t span = ColumnSpan(chain);
+  const std::size_t slots = span + 1;
+  worker.ring.resize(slots * w);
+  if (src.low != nullptr) worker.ring_low.resize(slots * w);
+  double* ring = worker.ring.data();
+  float* ring_low = src.low != nullptr ? worker.ring_low.data() : nullptr;
+  double sums[detail::kMaxChain];
+  std::size_t ahead[detail::kMaxChain + 1];  // columns of the streams: 2^j, and 3·2^j below
+  std::size_t third[detail::kMaxChain];
+  for (std::size_t j = 0; j <= chain.size; ++j) ahead[j] = std::size_t{1} << j;
+  for (std::size_t j = 0; j < chain.size; ++j) third[j] = 3 * ahead[j];
+
+  for (std::size_t strip = first_strip; strip < end_strip; ++strip) {
+    const std::size_t c0 = strip * w;
+    auto column_start = [&](std::size_t p) { return c0 + p * big_m; };
+    auto prefetch = [&](std::size_t p) {
+      const std::size_t start = column_start(p);
+      if (start >= src.size) return;
+      const std::size_t end = std::min(src.size, start + w);
+      for (std::size_t e = start; e < end; e += 8) __builtin_prefetch(src.values + e);
+      if (src.low != nullptr)
+        for (std::size_t e = start; e < end; e += 16) __builtin_prefetch(src.low + e);
+    };
+    std::size_t filled = 0;  // columns copied so far; column p sits in slot p mod slots
+    std::size_t fill_slot = 0;
+    for (std::size_t p = 0; p < kColumnPrefetch; ++p) prefetch(p);
+    std::size_t slot0 = 0;  // slot of column k
+    for (std::size_t k = 0; column_start(k) < chain.count[0]; ++k) {
+      // Copy the columns up to k + span (those that exist).
+      for (; filled <= k + span && column_start(filled) < src.size; ++filled) {
+        prefetch(filled + kColumnPrefetch);
+        const std::size_t start = column_start(filled);
+        const std::size_t len = std::min(w, src.size - start);
+        std::memcpy(ring + fill_slot * w, src.values + start, len * sizeof(double));
+        if (src.low != nullptr)
+          std::memcpy(ring_low + fill_slot * w, src.low + start, len * sizeof(float));
+        fill_slot = fill_slot + 1 == slots ? 0 : fill_slot + 1;
+      }
+      auto slot = [&](std::size_t a) { return slot0 + a >= slots ? slot0 + a - slots : slot0 + a; };
+      for (std::size_t r = 0; r < w; r += kColumnCell) {
+        const std::size_t c = column_start(k) + r;
+        if (c >= chain.count[0]) break;
+        auto streams_of = [&]<typename T>(const T* base, std::size_t j0, std::size_t n_jobs) {
+          detail::ChainStreams<T> st;
+          st.base = base + slot(0) * w + r;
+          for (std::size_t j = 0; j < n_jobs; ++j) {
+            st.at[j] = base + slot(ahead[j0 + j]) * w + r;
+            st.third[j] = base + slot(third[j0 + j]) * w + r;
+          }
+          st.at[n_jobs] = base + slot(ahead[j0 + n_jobs]) * w + r;
+          return st;
+        };
+        auto run = [&](std::size_t j0, std::size_t n_jobs, std::size_t count) {
+          const detail::ChainStreams<float> low =
+              src.low != nullptr ? streams_of(ring_low, j0, n_jobs) : detail::ChainStreams<float>{};
+          RunChain(chain.stencil, streams_of(ring, j0, n_jobs), low, n_jobs, count, sums);
+          for (std::size_t j = 0; j < n_jobs; ++j) worker.sums[chain.first + j0 + j].Add(sums[j]);
+        };
+        const std::size_t whole = WholeJobs(chain, c, kColumnCell);
+        if (whole > 0) run(0, whole, kColumnCell);
+        for (std::size_t j = whole; j < chain.size && c < chain.count[j]; ++j)
+          run(j, 1, chain.count[j] - c);
+      }
+      slot0 = slot0 + 1 == slots ? 0 : slot0 + 1;
+    }
+  }
+}
+
+// Runs every job over its term range: the τ with m < kByColumnsMinM tile by tile, each longer
+// chain by columns. `jobs` is sorted by (stencil, m). Work is split into items (ranges of tiles,
+// ranges of strips) taken by the threads in turn; each thread sums exactly into its own
+// ExactSum per job, so the results are the same on any number of threads.
 void RunFusedPass(std::span<const double> x, const detail::PrefixSums* prefix,
                   std::vector<FusedJob>& jobs) {
-  // Chains: runs of consecutive jobs with the same stencil and m[j+1] = 2·m[j].
-  struct Chain {
-    std::size_t first;
-    std::size_t size;
-    std::size_t shortest;  // smallest term count in the chain (its last job's)
-    std::size_t m[detail::kMaxChain];
-  };
-  // Longest chain per stencil, measured (L1-resident, AVX-512): beyond these the kernels run
-  // out of vector registers. Second difference 8 (~20 G terms/s), third 6 (~11 G), third of
-  // hi + lo 4 (~4.7 G; it gains little from sharing).
+  // Longest chain per stencil, measured: the kernel of the prefix sums with their low parts
+  // runs out of vector registers beyond 4 τ (5 or 6 are slower); the others gain up to 8, in
+  // both traversals (shorter chains copy wider columns but read x once more each).
   auto longest_chain = [](Stencil stencil) -> std::size_t {
     switch (stencil) {
       case Stencil::kSecond:
-        return detail::kMaxChain;
       case Stencil::kThird:
       case Stencil::kThirdOfPrefixHi:
-        return 6;
+        return detail::kMaxChain;
       case Stencil::kThirdOfPrefix:
         return 4;
     }
@@ -183,66 +401,73 @@ void RunFusedPass(std::span<const double> x, const detail::PrefixSums* prefix,
   };
   std::vector<Chain> chains;
   for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const bool by_columns = ByColumns(jobs[k]);
     const bool extends = !chains.empty() && chains.back().size < longest_chain(jobs[k].stencil) &&
+                         chains.back().by_columns == by_columns &&
                          jobs[k - 1].stencil == jobs[k].stencil && jobs[k].m == 2 * jobs[k - 1].m;
-    if (!extends) chains.push_back(Chain{k, 0, jobs[k].count, {}});
+    if (!extends) chains.push_back(Chain{jobs[k].stencil, by_columns, k, 0, {}, {}});
     Chain& chain = chains.back();
-    chain.m[chain.size++] = jobs[k].m;
-    chain.shortest = std::min(chain.shortest, jobs[k].count);
+    chain.m[chain.size] = jobs[k].m;
+    chain.count[chain.size] = jobs[k].count;
+    ++chain.size;
   }
-  std::size_t longest = 0;
-  for (const FusedJob& job : jobs) longest = std::max(longest, job.count);
-  const std::size_t tiles = (longest + kTile - 1) / kTile;
 
-  // The tiles are split into a FIXED number of contiguous blocks whatever the thread count;
-  // each block sums its tiles per job, and the block sums are added in block order. So the
-  // result is the same on 1 or 2 (or 64) threads; threads only decide who computes a block.
-  const std::size_t blocks = std::min<std::size_t>(kFusedBlocks, std::max<std::size_t>(tiles, 1));
-  std::vector<detail::CompensatedSum> block_sums(blocks * jobs.size());
-  auto run_block = [&](std::size_t b) {
-    const std::size_t first_tile = b * tiles / blocks, end_tile = (b + 1) * tiles / blocks;
-    detail::CompensatedSum* sum_of = &block_sums[b * jobs.size()];
-    double sums[detail::kMaxChain];
-    for (std::size_t tile = first_tile; tile < end_tile; ++tile) {
-      const std::size_t t0 = tile * kTile;
-      for (const Chain& chain : chains) {
-        const Stencil stencil = jobs[chain.first].stencil;
-        if (t0 + kTile <= chain.shortest) {
-          // The whole tile for every τ of the chain.
-          RunChain(stencil, x, prefix, t0, chain.m, chain.size, kTile, sums);
-          for (std::size_t j = 0; j < chain.size; ++j) sum_of[chain.first + j].Add(sums[j]);
-          continue;
-        }
-        // The end of the data: each τ up to its own last term.
-        for (std::size_t j = 0; j < chain.size; ++j) {
-          const FusedJob& job = jobs[chain.first + j];
-          if (t0 >= job.count) continue;
-          RunChain(stencil, x, prefix, t0, &chain.m[j], 1, std::min(kTile, job.count - t0), sums);
-          sum_of[chain.first + j].Add(sums[0]);
-        }
+  // Work items: ranges of strips of each chain traversed by columns (the larger items, first),
+  // then up to 64 ranges of tiles.
+  struct Item {
+    std::size_t chain;  // index into chains, or chains.size() for tiles
+    std::size_t begin;
+    std::size_t end;
+  };
+  std::vector<Item> items;
+  std::size_t work = 0;  // (tile, τ) pairs, to decide on threads
+  std::size_t longest_tiled = 0;
+  for (std::size_t c = 0; c < chains.size(); ++c) {
+    const Chain& chain = chains[c];
+    work += chain.size * ((chain.count[0] + kTile - 1) / kTile);
+    if (!chain.by_columns) {
+      longest_tiled = std::max(longest_tiled, chain.count[0]);
+      continue;
+    }
+    const std::size_t strips = chain.m[0] / ColumnWidth(chain);
+    const std::size_t parts = std::min<std::size_t>(strips, 16);
+    for (std::size_t p = 0; p < parts; ++p)
+      items.push_back({c, p * strips / parts, (p + 1) * strips / parts});
+  }
+  const std::size_t tiles = (longest_tiled + kTile - 1) / kTile;
+  const std::size_t tile_parts = std::min<std::size_t>(64, tiles);
+  for (std::size_t p = 0; p < tile_parts; ++p)
+    items.push_back({chains.size(), p * tiles / tile_parts, (p + 1) * tiles / tile_parts});
+
+  // Threads only pay off on long records (thread start ~50 µs).
+  std::size_t threads = detail::FusedPassThreads();
+  if (work < kParallelMinTileJobs) threads = 1;
+  threads = std::max<std::size_t>(1, std::min(threads, items.size()));
+  std::vector<FusedWorker> workers(threads);
+  for (FusedWorker& worker : workers) worker.sums.resize(jobs.size());
+  std::atomic<std::size_t> next{0};
+  auto work_on = [&](FusedWorker& worker) {
+    for (std::size_t i = next++; i < items.size(); i = next++) {
+      const Item& item = items[i];
+      if (item.chain < chains.size()) {
+        RunColumns(chains[item.chain], x, prefix, item.begin, item.end, worker);
+      } else {
+        RunTiles(chains, x, prefix, item.begin, item.end, worker);
       }
     }
   };
-  // Threads only pay off on long records (thread start ~50 µs).
-  std::size_t threads = detail::FusedPassThreads();
-  if (tiles * jobs.size() < kParallelMinTileJobs) threads = 1;
-  threads = std::min(threads, blocks);
-  if (threads <= 1) {
-    for (std::size_t b = 0; b < blocks; ++b) run_block(b);
+  if (threads == 1) {
+    work_on(workers[0]);
   } else {
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-      for (std::size_t b = next++; b < blocks; b = next++) run_block(b);
-    };
     std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work_on, std::ref(workers[t]));
+    work_on(workers[0]);
     for (auto& t : pool) t.join();
   }
-  for (std::size_t b = 0; b < blocks; ++b) {
-    for (std::size_t k = 0; k < jobs.size(); ++k) {
-      jobs[k].sum.Add(block_sums[b * jobs.size() + k].total());
-    }
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    detail::ExactSum total;
+    for (const FusedWorker& worker : workers) total.Add(worker.sums[k]);
+    jobs[k].sum = total.total();
   }
 }
 
@@ -472,7 +697,7 @@ std::vector<std::vector<AllanPoint>> PhaseSeries::Compute(
     job_index[std::make_pair(jobs[k].stencil, jobs[k].m)] = k;
   RunFusedPass(x_, prefix, jobs);
   auto fused_sum = [&](Stencil stencil, std::size_t m) {
-    return jobs[job_index.at(std::make_pair(stencil, m))].sum.total();
+    return jobs[job_index.at(std::make_pair(stencil, m))].sum;
   };
 
   // The O(N·m) statistics, each m once (MTOTDEV and TTOTDEV share).
@@ -620,7 +845,18 @@ void SetFusedPassThreads(std::size_t threads) { fused_pass_threads = threads; }
 
 std::size_t FusedPassThreads() {
   const std::size_t set = fused_pass_threads;
-  return set > 0 ? set : std::max(1u, std::thread::hardware_concurrency());
+  if (set > 0) return set;
+#if defined(__linux__)
+  // The cores this process may run on (taskset, cgroup cpusets), not all of the machine's:
+  // two threads on one allowed core would only take turns.
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (sched_getaffinity(0, sizeof allowed, &allowed) == 0) {
+    const int count = CPU_COUNT(&allowed);
+    if (count > 0) return static_cast<std::size_t>(count);
+  }
+#endif
+  return std::max(1u, std::thread::hardware_concurrency());
 }
 
 }  // namespace detail

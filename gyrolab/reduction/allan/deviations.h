@@ -15,16 +15,22 @@
 //   #          AllanPoint::terms, the number of terms Stable32 prints for the estimate.
 // The formulas below are written 1-based as in SP 1065 (x_1..x_N); the code is 0-based.
 //
-// Cost (N phase points, one core). ADEV, OADEV, MDEV, TDEV, HDEV, OHDEV, TOTDEV are O(N) per
-// τ. All τ and statistics of one call share one fused pass over the data: tiles of 4096
-// terms, every τ per tile, and τ whose m double (octave grids) evaluated together so that
-// streams they share are loaded once. TOTDEV's reflected ends are index arithmetic (no 3N
-// copy). MDEV/TDEV/MTOTDEV/TTOTDEV read prefix sums of x built once per PhaseSeries
+// Cost (N phase points). ADEV, OADEV, MDEV, TDEV, HDEV, OHDEV, TOTDEV are O(N) per τ. All τ
+// and statistics of one call share one fused pass over the data, in which τ whose m double
+// (octave grids) are evaluated together so that the streams they share are loaded once: the τ
+// with m < 2^14 in tiles of 4096 terms, every τ per tile; the τ with m ≥ 2^14 (multiples of
+// 256) by columns i = s·W + k·m₀ of their chain, so that a small ring of copied cells holds
+// every stream they read and x comes from memory once per chain instead of once per distinct
+// offset. The partial sums are added exactly: the results are the same on any number of
+// threads and whichever other τ share the call. TOTDEV's reflected ends are index arithmetic
+// (no 3N copy). MDEV/TDEV/MTOTDEV/TTOTDEV read prefix sums of x built once per PhaseSeries
 // (12 bytes per point; building them, with the first touch of that memory, costs ~1.5-4 s at
 // N = 1e8 on the project's machines: keep the PhaseSeries for repeated analyses). Measured
 // (bench/allan_bench.cc, 1e8 rate samples, octave grid, median of 3, prepared PhaseSeries,
-// shared 2-core AMD EPYC): OADEV 0.48 s (5.2e9 samples·τ/s), ADEV 0.31 s, MDEV 0.91 s,
-// TDEV 0.91 s, HDEV 0.35 s, OHDEV 0.94 s, TOTDEV 0.60 s; all seven in one call 2.8 s.
+// 2-core AMD EPYC otherwise idle), one core / both cores: OADEV 0.43 / 0.24 s (5.8e9
+// samples·τ/s on one core), ADEV 0.30 / 0.27 s, MDEV 0.74 / 0.39 s, TDEV 0.74 / 0.39 s,
+// HDEV 0.32 / 0.30 s, OHDEV 0.77 / 0.38 s, TOTDEV 0.60 / 0.38 s; all seven in one call
+// 2.5-2.9 / 1.5-1.6 s.
 // MTOTDEV, TTOTDEV and HTOTDEV are O(N·m) per τ by definition (6m stencil terms for each of the
 // N − 3m subsequences; mirror symmetry halves them, ~3.5e9 terms/s: N = 1e5, octave grid,
 // 3.8 s), Thêo1 O(N·m/2) per τ (5.7e9 terms/s: N = 1e5, 0.65 s): use them on octave grids

@@ -3,6 +3,7 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <new>
@@ -38,6 +39,46 @@ inline double SumLanes(const double (&acc)[kLanes]) {
 constexpr std::size_t kHugePage = std::size_t{2} << 20;
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// ExactSum
+
+void ExactSum::Carry() {
+  // Digits k < kDigits − 1 into [0, 2^32), the sign and the rest into the top one.
+  for (std::size_t k = 0; k + 1 < kDigits; ++k) {
+    const std::int64_t carry = digits_[k] >> 32;  // arithmetic shift: floor(d / 2^32)
+    digits_[k] -= carry * (std::int64_t{1} << 32);
+    digits_[k + 1] += carry;
+  }
+  pending_ = 0;
+}
+
+void ExactSum::Add(const ExactSum& other) {
+  ExactSum carried = other;
+  carried.Carry();
+  Carry();
+  for (std::size_t k = 0; k < kDigits; ++k) digits_[k] += carried.digits_[k];
+  special_ += other.special_;
+  pending_ = 2;  // each digit now holds less than 2^33 in magnitude
+}
+
+double ExactSum::total() const {
+  ExactSum c = *this;
+  c.Carry();
+  std::size_t top = kDigits;
+  while (top > 0 && c.digits_[top - 1] == 0) --top;
+  if (top == 0) return special_;
+  // The three leading digits (96 bits, the rest weighs < 2^−64 of them), in long double
+  // (64-bit mantissa: the first two digits exactly), scaled by the weight of the third.
+  const std::size_t lead = top - 1;
+  long double value = static_cast<long double>(c.digits_[lead]);
+  for (std::size_t k = 1; k <= 2; ++k) {
+    value *= 4294967296.0L;
+    if (lead >= k) value += static_cast<long double>(c.digits_[lead - k]);
+  }
+  const int exponent = 32 * static_cast<int>(lead) - 64 - 1074;
+  return static_cast<double>(std::ldexp(value, exponent)) + special_;
+}
 
 // ---------------------------------------------------------------------------------------------
 // LargeArray
@@ -153,35 +194,31 @@ namespace {
 // explicit vectors keep every stream of a chain in registers (the compiler does not manage
 // that from scalar loops: 3× slower measured).
 typedef double Vec8 __attribute__((vector_size(64)));
-typedef float Vec8f __attribute__((vector_size(32)));
 typedef float Vec16f __attribute__((vector_size(64)));
+typedef double Vec16 __attribute__((vector_size(128)));
 
 inline void Load(Vec8& v, const double* p) { std::memcpy(&v, p, sizeof v); }
 inline void Load(Vec16f& v, const float* p) { std::memcpy(&v, p, sizeof v); }
-// The two halves of 16 floats as doubles.
+// The two halves of 16 floats as doubles. Converted as one 16-double vector: GCC then emits two
+// full-width conversions (vcvtps2pd ymm → zmm); converting each 8-float half alone it splits
+// them into four 128-bit ones and inserts (measured).
 inline void Widen(const Vec16f& f, Vec8& low, Vec8& high) {
-  const Vec8f l = __builtin_shufflevector(f, f, 0, 1, 2, 3, 4, 5, 6, 7);
-  const Vec8f h = __builtin_shufflevector(f, f, 8, 9, 10, 11, 12, 13, 14, 15);
-  low = __builtin_convertvector(l, Vec8);
-  high = __builtin_convertvector(h, Vec8);
+  const Vec16 d = __builtin_convertvector(f, Vec16);
+  std::memcpy(&low, &d, sizeof low);
+  std::memcpy(&high, reinterpret_cast<const char*>(&d) + sizeof low, sizeof high);
 }
 inline double Sum(const Vec8& v) {
   return ((v[0] + v[4]) + (v[2] + v[6])) + ((v[1] + v[5]) + (v[3] + v[7]));
 }
 
-// Phase window sum P[i+a] − P[i] from the double-float prefix sums, as a double.
-inline double WindowSum(const double* hi, const float* lo, std::size_t i, std::size_t a) {
-  return (hi[i + a] - hi[i]) + (static_cast<double>(lo[i + a]) - static_cast<double>(lo[i]));
-}
-
 // G τ of a chain m[j+1] = 2 m[j]: u_a = x[i+a] − x[i] (shared between neighbours), d_j =
 // u_{2m_j} − 2u_{m_j}. G + 2 loads per 8 terms of G τ instead of 3G.
 template <int G>
-inline __attribute__((always_inline)) void SecondChain(const double* x, const std::size_t* m,
+inline __attribute__((always_inline)) void SecondChain(const ChainStreams<double>& s,
                                                        std::size_t count, double* sums) {
+  const double* x = s.base;
   const double* p[G + 1];
-  for (int j = 0; j < G; ++j) p[j] = x + m[j];
-  p[G] = x + 2 * m[G - 1];
+  for (int j = 0; j <= G; ++j) p[j] = s.at[j];
   Vec8 acc[G] = {};
   Vec8 acc2[G] = {};
   std::size_t i = 0;
@@ -209,207 +246,207 @@ inline __attribute__((always_inline)) void SecondChain(const double* x, const st
     }
   }
   for (int j = 0; j < G; ++j) {
-    double s = Sum(acc[j]) + Sum(acc2[j]);
+    double sum = Sum(acc[j]) + Sum(acc2[j]);
     for (std::size_t t = i; t < count; ++t) {
       const double d = (p[j + 1][t] - x[t]) - 2.0 * (p[j][t] - x[t]);
-      s += d * d;
+      sum += d * d;
     }
-    sums[j] = s;
+    sums[j] = sum;
   }
 }
 
-// d_j = u_{3m_j} − 3(u_{2m_j} − u_{m_j}); the chain shares u_{m_j} and u_{2m_j} = u_{m_{j+1}}.
-// One accumulator per job and 8 terms per iteration keep G = 8 within the 32 registers.
+// d_j = (x[i+3m_j] − x[i]) − 3(x[i+2m_j] − x[i+m_j]): two differences of nearby values and one
+// multiply-add per term; the chain shares x[i+m_j] and x[i+2m_j] = x[i+m_{j+1}]. One
+// accumulator per job and 8 terms per iteration keep G = 8 within the 32 registers.
 template <int G>
-inline __attribute__((always_inline)) void ThirdChain(const double* x, const std::size_t* m,
+inline __attribute__((always_inline)) void ThirdChain(const ChainStreams<double>& s,
                                                       std::size_t count, double* sums) {
+  const double* x = s.base;
   const double* p[G + 1];
   const double* q[G];
   for (int j = 0; j < G; ++j) {
-    p[j] = x + m[j];
-    q[j] = x + 3 * m[j];
+    p[j] = s.at[j];
+    q[j] = s.third[j];
   }
-  p[G] = x + 2 * m[G - 1];
+  p[G] = s.at[G];
   Vec8 acc[G] = {};
   std::size_t i = 0;
   for (; i + 8 <= count; i += 8) {
     Vec8 b, prev;
     Load(b, x + i);
     Load(prev, p[0] + i);
-    prev -= b;
 #pragma GCC unroll 8
     for (int j = 0; j < G; ++j) {
       Vec8 next, far;
       Load(next, p[j + 1] + i);
       Load(far, q[j] + i);
-      next -= b;
       const Vec8 d = (far - b) - 3.0 * (next - prev);
       acc[j] += d * d;
       prev = next;
     }
   }
   for (int j = 0; j < G; ++j) {
-    double s = Sum(acc[j]);
+    double sum = Sum(acc[j]);
     for (std::size_t t = i; t < count; ++t) {
       const double d = (q[j][t] - x[t]) - 3.0 * (p[j + 1][t] - p[j][t]);
-      s += d * d;
+      sum += d * d;
     }
-    sums[j] = s;
+    sums[j] = sum;
   }
 }
 
 // As ThirdChain on the prefix sums P = hi + lo: D_j = D_hi + D_lo with
-// D_hi = (hi_3m − hi_0) − 3((hi_2m − hi_0) − (hi_m − hi_0)) in double (differences of nearby
-// values, so nearly exact) and the same combination of the low parts in float: |lo| ≤
-// ulp(hi)/2, so float's 24 bits on D_lo add ~1e-7 ulp(P), nothing. 16 terms per iteration:
-// two double vectors, one float vector.
+// D_hi = (hi_3m − hi_0) − 3(hi_2m − hi_m) in double (differences of nearby values, so nearly
+// exact) and the same combination of the low parts in float: |lo| ≤ ulp(hi)/2, so float's 24
+// bits on D_lo add ~1e-7 ulp(P), nothing. 16 terms per iteration: two double vectors, one
+// float vector.
 template <int G>
-inline __attribute__((always_inline)) void PrefixChain(const double* hi, const float* lo,
-                                                       const std::size_t* m, std::size_t count,
-                                                       double* sums) {
-  std::size_t a[G + 1];
-  for (int j = 0; j < G; ++j) a[j] = m[j];
-  a[G] = 2 * m[G - 1];
+inline __attribute__((always_inline)) void PrefixChain(const ChainStreams<double>& hi,
+                                                       const ChainStreams<float>& lo,
+                                                       std::size_t count, double* sums) {
+  const double* h = hi.base;
+  const float* l = lo.base;
   Vec8 acc[G] = {};
+  Vec8 acc2[G] = {};
   std::size_t i = 0;
   for (; i + 16 <= count; i += 16) {
     Vec8 b, b2, prev, prev2;
     Vec16f bl, prev_l;
-    Load(b, hi + i);
-    Load(b2, hi + i + 8);
-    Load(bl, lo + i);
-    Load(prev, hi + i + a[0]);
-    Load(prev2, hi + i + 8 + a[0]);
-    Load(prev_l, lo + i + a[0]);
-    prev -= b;
-    prev2 -= b2;
-    prev_l -= bl;
+    Load(b, h + i);
+    Load(b2, h + i + 8);
+    Load(bl, l + i);
+    Load(prev, hi.at[0] + i);
+    Load(prev2, hi.at[0] + i + 8);
+    Load(prev_l, lo.at[0] + i);
 #pragma GCC unroll 8
     for (int j = 0; j < G; ++j) {
       Vec8 next, next2, far, far2;
       Vec16f next_l, far_l;
-      Load(next, hi + i + a[j + 1]);
-      Load(next2, hi + i + 8 + a[j + 1]);
-      Load(next_l, lo + i + a[j + 1]);
-      Load(far, hi + i + 3 * m[j]);
-      Load(far2, hi + i + 8 + 3 * m[j]);
-      Load(far_l, lo + i + 3 * m[j]);
-      next -= b;
-      next2 -= b2;
-      next_l -= bl;
+      Load(next, hi.at[j + 1] + i);
+      Load(next2, hi.at[j + 1] + i + 8);
+      Load(next_l, lo.at[j + 1] + i);
+      Load(far, hi.third[j] + i);
+      Load(far2, hi.third[j] + i + 8);
+      Load(far_l, lo.third[j] + i);
       const Vec16f d_l = (far_l - bl) - 3.0f * (next_l - prev_l);
       Vec8 d_l0, d_l1;
       Widen(d_l, d_l0, d_l1);
       const Vec8 d = ((far - b) - 3.0 * (next - prev)) + d_l0;
       const Vec8 d2 = ((far2 - b2) - 3.0 * (next2 - prev2)) + d_l1;
-      acc[j] += d * d + d2 * d2;
+      acc[j] += d * d;
+      acc2[j] += d2 * d2;
       prev = next;
       prev2 = next2;
       prev_l = next_l;
     }
   }
+  auto window = [&](const double* hp, const float* lp, std::size_t t) {
+    return (hp[t] - h[t]) + (static_cast<double>(lp[t]) - static_cast<double>(l[t]));
+  };
   for (int j = 0; j < G; ++j) {
-    double s = Sum(acc[j]);
+    double sum = Sum(acc[j]) + Sum(acc2[j]);
     for (std::size_t t = i; t < count; ++t) {
-      const double d = WindowSum(hi, lo, t, 3 * m[j]) -
-                       3.0 * (WindowSum(hi, lo, t, a[j + 1]) - WindowSum(hi, lo, t, a[j]));
-      s += d * d;
+      const double d =
+          window(hi.third[j], lo.third[j], t) -
+          3.0 * (window(hi.at[j + 1], lo.at[j + 1], t) - window(hi.at[j], lo.at[j], t));
+      sum += d * d;
     }
-    sums[j] = s;
+    sums[j] = sum;
   }
 }
 
 }  // namespace
 
 GYROLAB_ALLAN_CLONES
-void SumSquaresSecondDifferenceChain(const double* x, const std::size_t* m, std::size_t jobs,
+void SumSquaresSecondDifferenceChain(const ChainStreams<double>& x, std::size_t jobs,
                                      std::size_t count, double* sums) {
   switch (jobs) {
     case 1:
-      SecondChain<1>(x, m, count, sums);
+      SecondChain<1>(x, count, sums);
       break;
     case 2:
-      SecondChain<2>(x, m, count, sums);
+      SecondChain<2>(x, count, sums);
       break;
     case 3:
-      SecondChain<3>(x, m, count, sums);
+      SecondChain<3>(x, count, sums);
       break;
     case 4:
-      SecondChain<4>(x, m, count, sums);
+      SecondChain<4>(x, count, sums);
       break;
     case 5:
-      SecondChain<5>(x, m, count, sums);
+      SecondChain<5>(x, count, sums);
       break;
     case 6:
-      SecondChain<6>(x, m, count, sums);
+      SecondChain<6>(x, count, sums);
       break;
     case 7:
-      SecondChain<7>(x, m, count, sums);
+      SecondChain<7>(x, count, sums);
       break;
     default:
-      SecondChain<8>(x, m, count, sums);
+      SecondChain<8>(x, count, sums);
       break;
   }
 }
 
 GYROLAB_ALLAN_CLONES
-void SumSquaresThirdDifferenceChain(const double* x, const std::size_t* m, std::size_t jobs,
+void SumSquaresThirdDifferenceChain(const ChainStreams<double>& x, std::size_t jobs,
                                     std::size_t count, double* sums) {
   switch (jobs) {
     case 1:
-      ThirdChain<1>(x, m, count, sums);
+      ThirdChain<1>(x, count, sums);
       break;
     case 2:
-      ThirdChain<2>(x, m, count, sums);
+      ThirdChain<2>(x, count, sums);
       break;
     case 3:
-      ThirdChain<3>(x, m, count, sums);
+      ThirdChain<3>(x, count, sums);
       break;
     case 4:
-      ThirdChain<4>(x, m, count, sums);
+      ThirdChain<4>(x, count, sums);
       break;
     case 5:
-      ThirdChain<5>(x, m, count, sums);
+      ThirdChain<5>(x, count, sums);
       break;
     case 6:
-      ThirdChain<6>(x, m, count, sums);
+      ThirdChain<6>(x, count, sums);
       break;
     case 7:
-      ThirdChain<7>(x, m, count, sums);
+      ThirdChain<7>(x, count, sums);
       break;
     default:
-      ThirdChain<8>(x, m, count, sums);
+      ThirdChain<8>(x, count, sums);
       break;
   }
 }
 
 GYROLAB_ALLAN_CLONES
-void SumSquaresThirdDifferenceOfPrefixChain(const double* hi, const float* lo, const std::size_t* m,
-                                            std::size_t jobs, std::size_t count, double* sums) {
+void SumSquaresThirdDifferenceOfPrefixChain(const ChainStreams<double>& hi,
+                                            const ChainStreams<float>& lo, std::size_t jobs,
+                                            std::size_t count, double* sums) {
   switch (jobs) {
     case 1:
-      PrefixChain<1>(hi, lo, m, count, sums);
+      PrefixChain<1>(hi, lo, count, sums);
       break;
     case 2:
-      PrefixChain<2>(hi, lo, m, count, sums);
+      PrefixChain<2>(hi, lo, count, sums);
       break;
     case 3:
-      PrefixChain<3>(hi, lo, m, count, sums);
+      PrefixChain<3>(hi, lo, count, sums);
       break;
     case 4:
-      PrefixChain<4>(hi, lo, m, count, sums);
+      PrefixChain<4>(hi, lo, count, sums);
       break;
     case 5:
-      PrefixChain<5>(hi, lo, m, count, sums);
+      PrefixChain<5>(hi, lo, count, sums);
       break;
     case 6:
-      PrefixChain<6>(hi, lo, m, count, sums);
+      PrefixChain<6>(hi, lo, count, sums);
       break;
     case 7:
-      PrefixChain<7>(hi, lo, m, count, sums);
+      PrefixChain<7>(hi, lo, count, sums);
       break;
     default:
-      PrefixChain<8>(hi, lo, m, count, sums);
+      PrefixChain<8>(hi, lo, count, sums);
       break;
   }
 }

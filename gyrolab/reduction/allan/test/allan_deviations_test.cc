@@ -508,22 +508,79 @@ TEST(AllanDeviations, FusedChainsOverManyTilesEqualTheLiteralSp1065Formula) {
   }
 }
 
+// MVAR at m by a sliding window in long double: D_{j+1} = D_j + s_{j+m} − s_j with
+// s_i = x_{i+2m} − 2x_{i+m} + x_i, O(N) per m (the literal double sum is O(N·m)), and
+// independent of the prefix sums the kernels use.
+double SlidingWindowMvar(const std::vector<double>& x, double tau0, std::size_t m) {
+  const std::size_t n = x.size();
+  auto s = [&](std::size_t i) {
+    return static_cast<long double>(x[i + 2 * m]) - 2.0L * static_cast<long double>(x[i + m]) +
+           static_cast<long double>(x[i]);
+  };
+  long double d = 0;
+  for (std::size_t i = 0; i < m; ++i) d += s(i);
+  long double sum = 0;
+  const std::size_t terms = n - 3 * m + 1;
+  for (std::size_t j = 0; j < terms; ++j) {
+    sum += d * d;
+    if (j + 1 < terms) d += s(j + m) - s(j);
+  }
+  const double tau = static_cast<double>(m) * tau0;
+  return static_cast<double>(sum) /
+         (2.0 * static_cast<double>(m * m) * tau * tau * static_cast<double>(terms));
+}
+
+TEST(AllanDeviations, FarTausTraversedByColumnsEqualTheLiteralSp1065Formula) {
+  // m ≥ 2^14 (multiples of 256) run as a column traversal: octave chains, a lone τ that is not
+  // a power of two (3·2^14), partial strips and columns at the end of the data.
+  const std::vector<double> x = TestPhase(200'001, 17);
+  const double tau0 = 0.5;
+  const std::map<Statistic, std::vector<int>> cases = {
+      {Statistic::kOadev, {16384, 32768, 65536, 49152, 99840}},
+      {Statistic::kTotdev, {16384, 32768, 65536, 49152}},
+      {Statistic::kOhdev, {16384, 32768, 49152, 66560}},
+      {Statistic::kMdev, {16384, 32768, 49152, 66560}}};
+  for (const auto& [statistic, m] : cases) {
+    SCOPED_TRACE(std::string(StatisticKey(statistic)));
+    const std::vector<AllanPoint> points = Compute(statistic, x, tau0, m);
+    for (std::size_t k = 0; k < m.size(); ++k) {
+      const double expected = std::sqrt(
+          statistic == Statistic::kMdev ? SlidingWindowMvar(x, tau0, static_cast<std::size_t>(m[k]))
+                                        : LiteralVariance(statistic, x, tau0, m[k]));
+      // As above: 1e-9.
+      EXPECT_NEAR(points[k].deviation, expected, 1e-9 * expected) << "m = " << m[k];
+    }
+  }
+}
+
 TEST(AllanDeviations, OneCallForSeveralStatisticsEqualsOneCallEach) {
-  const std::vector<double> x = TestPhase(5000, 11);
-  const PhaseSeries series(x, 1.0);
-  std::vector<AllanRequest> requests;
-  for (Statistic s : {Statistic::kAdev, Statistic::kOadev, Statistic::kMdev, Statistic::kTdev,
-                      Statistic::kHdev, Statistic::kOhdev, Statistic::kTotdev, Statistic::kMtotdev,
-                      Statistic::kTtotdev, Statistic::kHtotdev, Statistic::kTheo1})
-    requests.push_back({s, AveragingFactors(TauGrid::kOctave, s, x.size())});
-  const auto together = series.Compute(requests);
-  ASSERT_EQ(together.size(), requests.size());
-  for (std::size_t r = 0; r < requests.size(); ++r) {
-    const auto alone = Compute(requests[r].statistic, x, 1.0, requests[r].m);
-    ASSERT_EQ(alone.size(), together[r].size());
-    for (std::size_t k = 0; k < alone.size(); ++k)
-      // Same kernels, same order of summation: identical.
-      EXPECT_EQ(alone[k].deviation, together[r][k].deviation);
+  // 5000 points: every τ tiled; 300001: the τ from m = 2^14 on traversed by columns, in chains
+  // that differ between the calls (TOTDEV adds m = 2^17 to OADEV's second differences).
+  for (const std::size_t n : {std::size_t{5000}, std::size_t{300'001}}) {
+    SCOPED_TRACE(n);
+    const std::vector<double> x = TestPhase(n, 11);
+    const PhaseSeries series(x, 1.0);
+    std::vector<AllanRequest> requests;
+    for (Statistic s :
+         {Statistic::kAdev, Statistic::kOadev, Statistic::kMdev, Statistic::kTdev, Statistic::kHdev,
+          Statistic::kOhdev, Statistic::kTotdev, Statistic::kMtotdev, Statistic::kTtotdev,
+          Statistic::kHtotdev, Statistic::kTheo1}) {
+      std::vector<int> m = AveragingFactors(TauGrid::kOctave, s, x.size());
+      // The O(N·m) statistics up to m = 64 only on the long record.
+      if (n > 5000 && (s == Statistic::kMtotdev || s == Statistic::kTtotdev ||
+                       s == Statistic::kHtotdev || s == Statistic::kTheo1))
+        std::erase_if(m, [](int v) { return v > 64; });
+      requests.push_back({s, m});
+    }
+    const auto together = series.Compute(requests);
+    ASSERT_EQ(together.size(), requests.size());
+    for (std::size_t r = 0; r < requests.size(); ++r) {
+      const auto alone = Compute(requests[r].statistic, x, 1.0, requests[r].m);
+      ASSERT_EQ(alone.size(), together[r].size());
+      for (std::size_t k = 0; k < alone.size(); ++k)
+        // Same kernels over the same cells, summed exactly: identical.
+        EXPECT_EQ(alone[k].deviation, together[r][k].deviation);
+    }
   }
 }
 
@@ -613,7 +670,8 @@ TEST(AllanPrecision, ModifiedDeviationsKeepTheirDigitsUnderAHugeLinearPhaseRamp)
     noise[i] = walk;
     ramped[i] = 1e3 + 1e-2 * static_cast<double>(i) + walk;
   }
-  const std::vector<int> m = {1, 2, 16, 1024};
+  // 16384 and 65536: traversed by columns.
+  const std::vector<int> m = {1, 2, 16, 1024, 16384, 65536};
   const auto plain = Mdev(noise, 1.0, m);
   const auto with_ramp = Mdev(ramped, 1.0, m);
   const auto oadev_plain = Oadev(noise, 1.0, m);
@@ -782,8 +840,9 @@ namespace gyrolab::reduction::allan {
 namespace {
 
 TEST(AllanThreads, ResultsAreIdenticalOnOneAndSeveralThreads) {
-  // The fused pass splits its tiles into a fixed number of blocks whatever the thread count,
-  // so the sums, and every deviation, must agree bit for bit.
+  // The fused pass adds its partial sums exactly (detail::ExactSum), so whichever thread sums
+  // which tiles and columns, the sums, and every deviation, must agree bit for bit. m = 65536
+  // is traversed by columns.
   RandomStream random(9, "threads");
   std::vector<double> x(1'000'001);
   double phase = 0;

@@ -3,14 +3,14 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "gyrolab/core/units.h"
 #include "gyrolab/io/json_output.h"
-#include "gyrolab/io/six_position_job.h"
+#include "gyrolab/io/scenario_jobs.h"
 #include "gyrolab/records/csv.h"
 #include "output.h"
 
@@ -36,38 +36,31 @@ Action AddRunCommand(CLI::App& app) {
   cmd->add_flag("--json", o->json, "print one JSON document on stdout");
   return [o]() {
     const auto start = std::chrono::steady_clock::now();
-    io::SixPositionScenario scenario = o->scenario.empty()
-                                           ? io::DefaultSixPositionScenario()
-                                           : io::LoadSixPositionScenario(o->scenario);
-    if (o->seed_given) scenario.seed = static_cast<std::uint64_t>(o->seed);
-    const io::SixPositionJobResult result = io::RunSixPositionJob(scenario);
+    const std::optional<std::uint64_t> seed =
+        o->seed_given ? std::optional<std::uint64_t>(static_cast<std::uint64_t>(o->seed))
+                      : std::nullopt;
+    const io::JobOutput result =
+        o->scenario.empty() ? io::RunDefaultJob(seed) : io::RunScenarioFile(o->scenario, seed);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     nlohmann::json doc = io::ResultDocument("run", result.figures);
-    doc["scenario"] = o->scenario.empty() ? "built-in: six-position rate test" : o->scenario;
-    doc["procedure"] = result.record.procedure;
-    doc["seed"] = scenario.seed;
-    doc["quality_flags"] = result.reduction.quality_flags;
+    doc["scenario"] = o->scenario.empty() ? "built-in: " + result.name : o->scenario;
+    doc["procedure"] = result.procedure;
+    doc["seed"] = result.seed;
+    doc["quality_flags"] = result.notes;
+    for (const auto& [key, value] : result.details.items()) doc[key] = value;
     doc["wall_time_s"] = seconds;
-    if (!o->out.empty()) {
+    std::string csv_text;
+    if (result.record) {
       std::ostringstream csv;
-      records::WriteRecordCsv(result.record, csv);
-      WriteOutputs(o->out, doc, "record.csv", csv.str());
+      records::WriteRecordCsv(*result.record, csv);
+      csv_text = csv.str();
     }
-    if (o->json) {
-      PrintJson(doc);
-    } else {
-      std::cout << scenario.name << "\n"
-                << fmt::format("site latitude {:.4f}°, seed {}, {} samples in {} positions\n\n",
-                               (scenario.stand.site.latitude_rad * units::rad).in(units::deg),
-                               scenario.seed, result.record.time_s.size(),
-                               result.record.segments.size())
-                << io::FiguresTable(result.figures) << '\n';
-      for (const auto& flag : result.reduction.quality_flags) std::cout << "note: " << flag << '\n';
-      std::cout << fmt::format("finished in {:.2f} s\n", seconds);
-    }
-    return 0;
+    const std::string text = result.name + "\n" + result.summary + "\n\n" +
+                             io::FiguresTable(result.figures) + "\n" + NoteLines(result.notes) +
+                             fmt::format("finished in {:.2f} s\n", seconds);
+    return Emit(o->out, o->json, doc, text, result.record ? "record.csv" : "", csv_text);
   };
 }
 

@@ -1,127 +1,13 @@
 #include "gyrolab/io/six_position_scenario.h"
 
-#include <fstream>
-#include <numbers>
-#include <sstream>
-
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/io/scenario_sections.h"
 #include "gyrolab/io/toml_reader.h"
 
 namespace gyrolab::io {
-namespace {
 
 namespace u = gyrolab::units;
-
-enum class Rule { kAny, kPositive, kNonNegative };
-
-// Reads an optional key in engineering unit `unit` into an SI double; a value breaking `rule`
-// is an error at the key's line.
-template <class Unit>
-void ReadSi(TomlTableReader& t, const std::string& key, const Unit& unit, double& si,
-            Rule rule = Rule::kAny) {
-  auto v = t.Number(key);
-  if (!v) return;
-  if (rule == Rule::kPositive && !(*v > 0)) t.Fail(key, "must be > 0");
-  if (rule == Rule::kNonNegative && !(*v >= 0)) t.Fail(key, "must be >= 0");
-  si = (*v * unit).si();
-}
-
-void ReadSite(TomlTableReader t, earth::Site& site) {
-  if (!t.present()) return;
-  ReadSi(t, "latitude_deg", u::deg, site.latitude_rad);
-  ReadSi(t, "longitude_deg", u::deg, site.longitude_rad);
-  if (auto v = t.Number("height_m")) site.height_m = *v;
-  if (auto v = t.Number("gravity_mps2")) site.gravity_mps2 = *v;
-  ReadSi(t, "azimuth_deg", u::deg, site.azimuth_rad);
-  t.Finish();
-  try {
-    site.Validate();
-  } catch (const ParameterError& e) {
-    throw ConfigError(t.Where("") + "[site]: " + e.what());
-  }
-}
-
-void ReadGyro(TomlTableReader t, instruments::FloatedGyroParameters& g) {
-  if (!t.present()) return;
-  if (auto preset = t.String("preset")) {
-    if (*preset != "navigation-grade-floated") {
-      t.Fail("preset", "unknown preset '" + *preset + "' (known: navigation-grade-floated)");
-    }
-    g = instruments::NavigationGradeFloatedGyro();
-  }
-  if (auto v = t.String("name")) g.name = *v;
-  // Spin motor (eq 42) and rotor.
-  if (auto v = t.Integer("motor_phases")) {
-    if (*v < 1 || *v > 12) t.Fail("motor_phases", "must be between 1 and 12");
-    g.motor.phases = static_cast<int>(*v);
-  }
-  if (auto v = t.Integer("motor_poles")) {
-    if (*v < 2 || *v > 64 || *v % 2) t.Fail("motor_poles", "must be an even number from 2 to 64");
-    g.motor.poles = static_cast<int>(*v);
-  }
-  ReadSi(t, "excitation_frequency_hz", u::Hz, g.motor.excitation_hz, Rule::kPositive);
-  ReadSi(t, "wheel_inertia_g_cm2", u::g_cm2, g.motor.wheel_inertia_kg_m2, Rule::kPositive);
-  if (auto h = t.Number("angular_momentum_g_cm2_per_s")) {
-    if (*h <= 0) t.Fail("angular_momentum_g_cm2_per_s", "must be > 0");
-    // H given directly: wheel inertia follows at the motor's synchronous speed.
-    g.motor.wheel_inertia_kg_m2 = (*h * u::g_cm2_per_s).si() / g.motor.SpinRate();
-  }
-  // Float.
-  ReadSi(t, "float_inertia_g_cm2", u::g_cm2, g.float_inertia, Rule::kPositive);
-  ReadSi(t, "float_damping_dyne_cm_s", u::dyne_cm_s, g.float_damping, Rule::kPositive);
-  if (auto v = t.Number("characteristic_time_ms")) {
-    if (*v <= 0) t.Fail("characteristic_time_ms", "must be > 0 ms");
-    g.float_damping = g.float_inertia / (*v * u::ms).si();
-  }
-  ReadSi(t, "float_spring_dyne_cm_per_rad", u::dyne_cm, g.float_spring, Rule::kNonNegative);
-  ReadSi(t, "stop_angle_deg", u::deg, g.stop_angle, Rule::kPositive);
-  // Drift, eq 46.
-  ReadSi(t, "fixed_drift_deg_per_h", u::deg_per_h, g.fixed_drift);
-  ReadSi(t, "mass_unbalance_ia_deg_per_h_per_g", u::deg_per_h_per_g, g.mass_unbalance_ia);
-  ReadSi(t, "mass_unbalance_sa_deg_per_h_per_g", u::deg_per_h_per_g, g.mass_unbalance_sa);
-  ReadSi(t, "anisoelastic_deg_per_h_per_g2", u::deg_per_h_per_g2, g.anisoelastic);
-  ReadSi(t, "angle_random_walk_deg_per_sqrt_h", u::deg_per_sqrt_h, g.angle_random_walk,
-         Rule::kNonNegative);
-  ReadSi(t, "markov_sigma_deg_per_h", u::deg_per_h, g.markov_sigma, Rule::kNonNegative);
-  ReadSi(t, "markov_correlation_time_s", u::s, g.markov_correlation_time, Rule::kPositive);
-  ReadSi(t, "noise_period_ms", u::ms, g.noise_period_s, Rule::kPositive);
-  // Capture electronics.
-  ReadSi(t, "pickoff_gradient_V_per_rad", u::V_per_rad, g.pickoff_gradient, Rule::kPositive);
-  ReadSi(t, "pickoff_null_offset_mV", u::mV, g.pickoff_null_offset);
-  ReadSi(t, "amplifier_gain_A_per_V", u::A / u::V, g.amplifier_gain, Rule::kPositive);
-  ReadSi(t, "compensation_lead_ms", u::ms, g.compensation_lead_s, Rule::kNonNegative);
-  ReadSi(t, "compensation_lag_ms", u::ms, g.compensation_lag_s, Rule::kNonNegative);
-  ReadSi(t, "torquer_scale_factor_dyne_cm_per_mA", u::dyne_cm_per_mA, g.torquer_scale_factor,
-         Rule::kPositive);
-  if (auto k = t.Number("torquer_scale_factor_deg_per_h_per_mA")) {
-    if (*k <= 0) t.Fail("torquer_scale_factor_deg_per_h_per_mA", "must be > 0");
-    // K = K_T/H given as the test engineer states it.
-    g.torquer_scale_factor = (*k * u::deg_per_h / u::mA).si() * g.AngularMomentum();
-  }
-  ReadSi(t, "torquer_cubic_nonlinearity_per_A2", 1.0 / (u::A * u::A), g.torquer_cubic_nonlinearity);
-  ReadSi(t, "current_limit_mA", u::mA, g.current_limit, Rule::kNonNegative);
-  if (auto f = t.Number("loop_natural_frequency_hz")) {
-    // Amplifier gain from the captured loop's natural frequency: A·K_p·K_T = J ω_n² (eq 45
-    // with the electrical spring in place of K, ω_n = sqrt(K/J) as eq 33).
-    if (*f <= 0) t.Fail("loop_natural_frequency_hz", "must be > 0 Hz");
-    if (t.Number("amplifier_gain_A_per_V")) {
-      t.Fail("loop_natural_frequency_hz",
-             "give either amplifier_gain_A_per_V or "
-             "loop_natural_frequency_hz, not both");
-    }
-    const double wn = (*f * u::Hz).si() * 2.0 * std::numbers::pi;
-    g.amplifier_gain = g.float_inertia * wn * wn / (g.pickoff_gradient * g.torquer_scale_factor);
-  }
-  t.Finish();
-  try {
-    g.Validate();
-  } catch (const ParameterError& e) {
-    throw ConfigError(t.Where("") + "[gyro]: " + e.what());
-  }
-}
-
-}  // namespace
 
 SixPositionScenario DefaultSixPositionScenario() {
   SixPositionScenario s;
@@ -132,29 +18,14 @@ SixPositionScenario DefaultSixPositionScenario() {
 }
 
 SixPositionScenario ParseSixPositionScenario(std::string_view text, const std::string& source) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw ConfigError(source + ":" + std::to_string(e.source().begin.line) + ":" +
-                      std::to_string(e.source().begin.column) +
-                      ": TOML syntax: " + std::string(e.description()));
-  }
+  const toml::table root = ParseToml(text, source);
   SixPositionScenario s = DefaultSixPositionScenario();
   TomlTableReader top(&root, "", source);
 
-  TomlTableReader scenario = top.Table("scenario");
-  if (scenario.present()) {
-    if (auto v = scenario.String("name")) s.name = *v;
-    if (auto v = scenario.String("procedure"); v && *v != "six-position-rate") {
-      scenario.Fail("procedure", "unknown procedure '" + *v + "' (known: six-position-rate)");
-    }
-    if (auto v = scenario.Integer("seed")) {
-      if (*v < 0) scenario.Fail("seed", "must be >= 0");
-      s.seed = static_cast<std::uint64_t>(*v);
-    }
-    scenario.Finish();
-  }
+  ScenarioHeader header{s.name, "six-position-rate", s.seed};
+  ReadScenarioHeader(top.Table("scenario"), "six-position-rate", header);
+  s.name = header.name;
+  s.seed = header.seed;
   ReadSite(top.Table("site"), s.stand.site);
 
   TomlTableReader stand = top.Table("stand");
@@ -181,30 +52,7 @@ SixPositionScenario ParseSixPositionScenario(std::string_view text, const std::s
     }
   }
 
-  TomlTableReader simulation = top.Table("simulation");
-  if (simulation.present()) {
-    if (auto v = simulation.Number("step_us")) {
-      if (*v <= 0) simulation.Fail("step_us", "must be > 0 µs");
-      s.simulator.step_ns = SecondsToNs((*v * u::us).si());
-    }
-    if (auto v = simulation.String("integrator")) {
-      if (*v == "rk4") {
-        s.simulator.integrator = sim::Integrator::kRungeKutta4;
-      } else if (*v == "dormand-prince") {
-        s.simulator.integrator = sim::Integrator::kDormandPrince45;
-      } else {
-        simulation.Fail("integrator", "must be \"rk4\" or \"dormand-prince\"");
-      }
-    }
-    if (auto v = simulation.Number("relative_tolerance")) s.simulator.relative_tolerance = *v;
-    if (auto v = simulation.Number("absolute_tolerance")) s.simulator.absolute_tolerance = *v;
-    simulation.Finish();
-    try {
-      s.simulator.Validate();
-    } catch (const ParameterError& e) {
-      throw ConfigError(simulation.Where("") + "[simulation]: " + e.what());
-    }
-  }
+  ReadSimulator(top.Table("simulation"), s.simulator);
 
   TomlTableReader reduction = top.Table("reduction");
   if (reduction.present()) {
@@ -221,11 +69,7 @@ SixPositionScenario ParseSixPositionScenario(std::string_view text, const std::s
 }
 
 SixPositionScenario LoadSixPositionScenario(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open the scenario file; check the path");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseSixPositionScenario(text.str(), path);
+  return ParseSixPositionScenario(ReadScenarioText(path), path);
 }
 
 }  // namespace gyrolab::io

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/records/six_position.h"
@@ -23,12 +24,18 @@ void Procedure::Validate() const {
                   std::fabs(o.ia_n.dot(o.oa_n)) < 1e-9,
               where, "IA and OA must be orthogonal unit vectors");
       moved = true;
+    } else if (const auto* command = std::get_if<Command>(&step.action)) {
+      Require(!command->input.empty() && !command->value.empty(), where,
+              "a command needs an input name and a value");
+      for (double v : command->value)
+        Require(std::isfinite(v), where, "command value must be finite");
+      moved = true;
     } else if (const auto* dwell = std::get_if<Dwell>(&step.action)) {
       Require(dwell->duration_s > 0 && std::isfinite(dwell->duration_s), where,
               "dwell duration must be > 0 s");
     } else {
       const auto& record = std::get<Record>(step.action);
-      Require(moved, where, "records before any MoveTo: the case orientation is undefined");
+      Require(moved, where, "records before any MoveTo or Command: the fixture state is undefined");
       Require(record.duration_s > 0 && record.sample_period_s > 0 &&
                   std::isfinite(record.duration_s) && std::isfinite(record.sample_period_s),
               where, "record duration and sample period must be > 0 s");
@@ -49,6 +56,8 @@ std::string Procedure::Describe() const {
     std::string action;
     if (const auto* move = std::get_if<MoveTo>(&step.action)) {
       action = "move: " + records::OrientationLabel(move->orientation);
+    } else if (const auto* command = std::get_if<Command>(&step.action)) {
+      action = fmt::format("set {} = {:g}", command->input, fmt::join(command->value, ", "));
     } else if (const auto* dwell = std::get_if<Dwell>(&step.action)) {
       action = fmt::format("settle {:g} s", dwell->duration_s);
     } else {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <variant>
 
+#include "gyrolab/core/contracts.h"
 #include "gyrolab/lab/test_stand.h"
 
 namespace gyrolab::procedures {
@@ -34,8 +35,19 @@ records::TestRecord Run(const Procedure& procedure, const lab::TestRig& rig,
     const TimeNs start = simulator.context().time_ns();
     if (const auto* move = std::get_if<MoveTo>(&step.action)) {
       orientation = move->orientation;
+      Require(!rig.attitude_input.empty(),
+              "procedure '" + procedure.name + "' step '" + step.label + "'",
+              "MoveTo needs a fixture with a case_attitude input (a test stand); command this "
+              "fixture with Command steps");
       simulator.context().FixInput(
           rig.attitude_input, lab::TestStand::AttitudeCommand(orientation.ia_n, orientation.oa_n));
+      continue;
+    }
+    if (const auto* command = std::get_if<Command>(&step.action)) {
+      simulator.context().FixInput(
+          command->input,
+          Eigen::Map<const Eigen::VectorXd>(command->value.data(),
+                                            static_cast<Eigen::Index>(command->value.size())));
       continue;
     }
     if (const auto* dwell = std::get_if<Dwell>(&step.action)) {

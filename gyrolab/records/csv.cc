@@ -225,13 +225,16 @@ struct TruthUnit {
 };
 
 // Longest tokens first so "deg_per_h_per_mA" wins over "mA".
-const std::array<TruthUnit, 13>& TruthUnits() {
-  static const std::array<TruthUnit, 13> units_table{{
+const std::array<TruthUnit, 16>& TruthUnits() {
+  static const std::array<TruthUnit, 16> units_table{{
       {"deg_per_h_per_mA", "rad_per_s_per_A", units::deg_per_h_per_mA.si(), 0, true},
       {"rad_per_s_per_mps2", "rad_per_s_per_mps2", 1.0, 0, false},
       {"rad_per_s_per_A", "rad_per_s_per_A", 1.0, 0, false},
       {"deg_per_h", "rad_per_s", units::deg_per_h.si(), 0, true},
       {"rad_per_s", "rad_per_s", 1.0, 0, false},
+      {"deg_per_s", "rad_per_s", units::deg_per_s.si(), 0, true},
+      {"mps", "mps", 1.0, 0, false},
+      {"V", "V", 1.0, 0, false},
       {"mps2", "mps2", 1.0, 0, false},
       {"rad", "rad", 1.0, 0, false},
       {"deg", "rad", units::deg.si(), 0, true},
@@ -305,13 +308,13 @@ std::string MetadataKeyList() {
   return list;
 }
 
-enum class Role { kIgnored, kTime, kPosition, kCurrent, kIa, kOa, kTruth };
+enum class Role { kIgnored, kTime, kPosition, kCurrent, kIa, kOa, kTruth, kReadout };
 
 struct Column {
   std::string name;
   Role role = Role::kIgnored;
-  const TruthUnit* unit = nullptr;  // for kTruth
-  std::size_t truth_index = 0;      // for kTruth: index into record.truth
+  const TruthUnit* unit = nullptr;  // for kTruth, kReadout
+  std::size_t truth_index = 0;      // for kTruth: index into record.truth; kReadout: readouts
 };
 
 // Identity of a segment: consecutive rows with the same key form one segment.
@@ -533,17 +536,21 @@ class CsvReader {
         column.role = Role::kOa;
         have_oa = true;
       } else if (name.rfind("truth_", 0) == 0) {
-        AddTruthColumn(column);
+        AddChannelColumn(column, "truth_", Role::kTruth, record_.truth);
+      } else if (name.rfind("readout_", 0) == 0) {
+        AddChannelColumn(column, "readout_", Role::kReadout, extra_readouts_);
       }
     }
     has_time_ = have_time;
     has_orientation_ = have_ia && have_oa;
 
     // Required columns.
-    if (!have_current) {
+    if (!have_current && extra_readouts_.empty()) {
       Fail(line_number_,
            "missing column 'current_mA'" + LookAlike("current_mA") +
-               "; add the torquer (capture) current in mA (header has: " + HeaderList() + ")");
+               "; add the torquer (capture) current in mA, or readout_<quantity>_<unit> columns "
+               "(header has: " +
+               HeaderList() + ")");
     }
     if (have_ia != have_oa) {
       Fail(line_number_, std::string("column '") + (have_ia ? "ia" : "oa") +
@@ -570,30 +577,40 @@ class CsvReader {
     }
   }
 
-  void AddTruthColumn(Column& column) {
+  // A "<prefix><quantity>_<unit>" column (truth_ or readout_) and its SI channel in `channels`.
+  void AddChannelColumn(Column& column, std::string_view prefix, Role role,
+                        std::vector<Channel>& channels) {
     const std::string_view name = column.name;
+    const std::string kind(prefix.substr(0, prefix.size() - 1));
     const TruthUnit* unit = FindTruthUnit(name);
-    if (unit == nullptr ||
-        name.size() <= std::string_view("truth_").size() + unit->token.size() + 1) {
-      Fail(line_number_, "truth column '" + column.name +
-                             "' has no quantity and unit; name it truth_<quantity>_<unit> with "
-                             "<unit> one of " +
+    if (unit == nullptr || name.size() <= prefix.size() + unit->token.size() + 1) {
+      Fail(line_number_, kind + " column '" + column.name + "' has no quantity and unit; name it " +
+                             std::string(prefix) + "<quantity>_<unit> with <unit> one of " +
                              TruthUnitList());
     }
     // Channel name: the quantity, keeping an SI unit token, converting an engineering one.
-    std::string_view quantity = name.substr(6, name.size() - 6 - unit->token.size() - 1);
+    std::string_view quantity =
+        name.substr(prefix.size(), name.size() - prefix.size() - unit->token.size() - 1);
     std::string channel(quantity);
     if (!unit->si_token.empty()) channel += "_" + std::string(unit->si_token);
-    for (const Channel& existing : record_.truth) {
-      if (existing.quantity == channel) {
-        Fail(line_number_, "truth column '" + column.name + "' gives truth channel '" + channel +
-                               "' a second time; keep one column per truth quantity");
-      }
+    const bool clash_with_current =
+        role == Role::kReadout && channel == kTorquerCurrentChannel && HasColumn("current_mA");
+    const bool repeated = std::any_of(channels.begin(), channels.end(),
+                                      [&](const Channel& c) { return c.quantity == channel; });
+    if (repeated || clash_with_current) {
+      Fail(line_number_, kind + " column '" + column.name + "' gives " + kind + " channel '" +
+                             channel + "' a second time; keep one column per " + kind +
+                             " quantity");
     }
-    column.role = Role::kTruth;
+    column.role = role;
     column.unit = unit;
-    column.truth_index = record_.truth.size();
-    record_.truth.push_back(Channel{channel, {}});
+    column.truth_index = channels.size();
+    channels.push_back(Channel{channel, {}});
+  }
+
+  bool HasColumn(std::string_view name) const {
+    return std::any_of(columns_.begin(), columns_.end(),
+                       [&](const Column& c) { return c.name == name; });
   }
 
   // The reserve size: number of lines left, an upper bound on the rows.
@@ -626,6 +643,7 @@ class CsvReader {
     current.reserve(reserve);
     if (has_time_) record_.time_s.reserve(reserve);
     for (Channel& channel : record_.truth) channel.values.reserve(reserve);
+    for (Channel& channel : extra_readouts_) channel.values.reserve(reserve);
 
     std::vector<std::string_view> cells;
     cells.reserve(columns_.size());
@@ -689,7 +707,8 @@ class CsvReader {
             record_.time_s.push_back(value);
             break;
           }
-          case Role::kTruth: {
+          case Role::kTruth:
+          case Role::kReadout: {
             const NumberStatus status =
                 column.unit->exponent_shift != 0
                     ? ParseScaledNumber(cell, column.unit->exponent_shift, scratch, value)
@@ -698,7 +717,8 @@ class CsvReader {
               FailCell(cell, column, status, "a decimal number");
             }
             if (column.unit->exponent_shift == 0) value *= column.unit->factor;
-            record_.truth[column.truth_index].values.push_back(value);
+            (column.role == Role::kTruth ? record_.truth : extra_readouts_)[column.truth_index]
+                .values.push_back(value);
             break;
           }
           case Role::kPosition:
@@ -728,9 +748,10 @@ class CsvReader {
                                " are not perpendicular; give input and output axes along two "
                                "different axes of N/E/Down");
       }
+      ++rows_;
       AddToSegment(key);
     }
-    if (current.empty()) {
+    if (rows_ == 0) {
       Fail(header_line_, "the header has no data rows after it; add one row per sample");
     }
   }
@@ -772,9 +793,9 @@ class CsvReader {
     return DirectionIndex(*direction);
   }
 
-  // Row `current_.size() - 1` has key `key`: extend the current segment or start a new one.
+  // Row `rows_ - 1` has key `key`: extend the current segment or start a new one.
   void AddToSegment(const SegmentKey& key) {
-    const std::size_t row = current_.size() - 1;
+    const std::size_t row = rows_ - 1;
     if (row > 0 && key == key_) {
       last_row_line_ = line_number_;
       return;
@@ -824,8 +845,11 @@ class CsvReader {
   }
 
   void Finish() {
-    CloseSegment(current_.size());
-    record_.readouts.push_back(Channel{std::string(kTorquerCurrentChannel), std::move(current_)});
+    CloseSegment(rows_);
+    if (HasColumn("current_mA")) {
+      record_.readouts.push_back(Channel{std::string(kTorquerCurrentChannel), std::move(current_)});
+    }
+    for (Channel& channel : extra_readouts_) record_.readouts.push_back(std::move(channel));
     record_.Validate();
   }
 
@@ -842,6 +866,8 @@ class CsvReader {
   bool six_position_numbers_ = true;
   TestRecord record_;
   std::vector<double> current_;
+  std::vector<Channel> extra_readouts_;  // readout_ columns, in header order
+  std::size_t rows_ = 0;                 // data rows read
   SegmentKey key_;
   std::size_t segment_begin_ = 0;
   std::size_t first_row_line_ = 0;
@@ -858,13 +884,13 @@ class CsvReader {
 
 // Column name of a truth channel: its SI unit token kept when its name ends with one, `_si`
 // appended otherwise (so reading gives the same channel name back).
-std::string TruthColumnName(const std::string& quantity) {
+std::string ChannelColumnName(std::string_view prefix, const std::string& quantity) {
   const TruthUnit* unit = FindTruthUnit(quantity);
   if (unit != nullptr && !unit->engineering && !unit->si_token.empty() &&
       unit->token == unit->si_token) {
-    return "truth_" + quantity;
+    return std::string(prefix) + quantity;
   }
-  return "truth_" + quantity + "_si";
+  return std::string(prefix) + quantity + "_si";
 }
 
 bool SafeName(std::string_view name) {
@@ -916,13 +942,23 @@ void WriteRecordCsv(const TestRecord& record, std::ostream& out) {
   record.Validate();
   const std::size_t count = record.sample_count();
 
-  // Readouts: exactly the torquer current.
-  if (record.readouts.size() != 1 || record.readouts.front().quantity != kTorquerCurrentChannel) {
-    FailWrite("the record CSV holds one readout channel, 'torquer_current'; this record has " +
-              std::to_string(record.readouts.size()) +
-              " readout channels (write other channels to another format)");
+  // Readouts: the torquer current as current_mA, every other channel as readout_<name>.
+  if (record.readouts.empty()) FailWrite("the record has no readout channel");
+  const std::vector<double>* current = nullptr;
+  std::vector<const Channel*> other_readouts;
+  std::vector<std::string> readout_names;
+  for (const Channel& channel : record.readouts) {
+    if (channel.quantity == kTorquerCurrentChannel) {
+      current = &channel.values;
+      continue;
+    }
+    if (!SafeName(channel.quantity)) {
+      FailWrite("readout channel '" + channel.quantity +
+                "' has a comma, '#', line break or surrounding blanks in its name");
+    }
+    other_readouts.push_back(&channel);
+    readout_names.push_back(ChannelColumnName("readout_", channel.quantity));
   }
-  const std::vector<double>& current = record.readouts.front().values;
 
   // Segments: cover every sample, in order, none empty, each key once.
   const bool six_position = record.procedure == kProcedureSixPosition;
@@ -974,7 +1010,7 @@ void WriteRecordCsv(const TestRecord& record, std::ostream& out) {
       FailWrite("truth channel '" + channel.quantity +
                 "' has a comma, '#', line break or surrounding blanks in its name");
     }
-    truth_names.push_back(TruthColumnName(channel.quantity));
+    truth_names.push_back(ChannelColumnName("truth_", channel.quantity));
   }
 
   std::string text;
@@ -997,7 +1033,9 @@ void WriteRecordCsv(const TestRecord& record, std::ostream& out) {
   std::string header;
   if (has_time) header += "time_s,";
   if (any_position) header += "position,";
-  header += "ia,oa,current_mA";
+  header += "ia,oa";
+  if (current != nullptr) header += ",current_mA";
+  for (const std::string& name : readout_names) header += "," + name;
   for (const std::string& name : truth_names) header += "," + name;
   text += header + '\n';
 
@@ -1006,14 +1044,21 @@ void WriteRecordCsv(const TestRecord& record, std::ostream& out) {
     const Segment& segment = record.segments[k];
     std::string orientation;
     if (any_position) orientation = std::to_string(segment.position) + ",";
-    orientation += codes[k].first + "," + codes[k].second + ",";
+    orientation += codes[k].first + "," + codes[k].second;
     for (std::size_t i = segment.begin; i < segment.end; ++i) {
       if (has_time) {
         AppendShortest(text, record.time_s[i]);
         text += ',';
       }
       text += orientation;
-      AppendShortestScaled(text, current[i], -kMilliExponent);
+      if (current != nullptr) {
+        text += ',';
+        AppendShortestScaled(text, (*current)[i], -kMilliExponent);
+      }
+      for (const Channel* channel : other_readouts) {
+        text += ',';
+        AppendShortest(text, channel->values[i]);
+      }
       for (const Channel& channel : record.truth) {
         text += ',';
         AppendShortest(text, channel.values[i]);

@@ -10,8 +10,12 @@
 //   0,1,-0.4153,71.1                     one row per sample
 //
 // Columns (names are case-sensitive, any order):
-//   current_mA  required: torquer (capture) current in mA → readout channel "torquer_current"
-//               in amperes, positive when it measures a positive rate about IA.
+//   current_mA  torquer (capture) current in mA → readout channel "torquer_current" in
+//               amperes, positive when it measures a positive rate about IA. Required unless
+//               the file has readout_ columns.
+//   readout_<quantity>_<unit>  any other readout (table rate, encoder angle, pickoff
+//               voltage), with <unit> as for truth columns below (also deg_per_s, V, mps):
+//               e.g. readout_table_rate_deg_per_s → channel "table_rate_rad_per_s" in rad/s.
 //   position    handbook position number. Required unless `ia` and `oa` are given; without
 //               them it must be 1-6 and selects the handbook orientation (six_position.h).
 //   ia, oa      optional pair of direction codes (N, E, S, W, Up, Down, North…, any case) of the
@@ -22,8 +26,8 @@
 //   truth_<quantity>_<unit>  truth channels (what a simulation injected). <unit> is `si` (the
 //               value is SI and the channel is named <quantity>), an SI unit token kept in the
 //               channel name (rad_per_s, rad_per_s_per_A, rad_per_s_per_mps2, rad, A, s, m,
-//               mps2), or an engineering unit converted to SI on reading (deg_per_h →
-//               rad_per_s, deg_per_h_per_mA → rad_per_s_per_A, mA → A, deg → rad).
+//               mps2, mps, V), or an engineering unit converted to SI on reading (deg_per_h,
+//               deg_per_s → rad_per_s, deg_per_h_per_mA → rad_per_s_per_A, mA → A, deg → rad).
 //   anything else (temperature, notes) is allowed and ignored.
 // Cells are trimmed of blanks; blank lines are skipped; '#' lines after the header are
 // comments. Consecutive rows with the same (position, ia, oa) form one Segment; a position

@@ -1,4 +1,6 @@
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -74,6 +76,99 @@ TEST(Run, RecordsOneSegmentPerPositionWithTheStandsEarthRate) {
       EXPECT_NEAR(record.truth[0].values[i], expected[k], 1e-18);  // true_input_rate
     }
   }
+}
+
+// A stand-in fixture: spins the case about IA at the commanded "table_rate" (rad/s) plus a
+// fed-back "trim" (rad/s), and reports the rate it turns at.
+class ToyTable final : public sim::Block {
+ public:
+  ToyTable() : Block("table") {
+    DeclareInputPort("table_rate", 1);
+    DeclareInputPort("trim", 1);
+    DeclareTimeInvariantOutputs();
+    DeclareOutputPort("w_ib_c", 3);
+    DeclareOutputPort("f_ib_c", 3);
+    DeclareOutputPort("R_nc", 9);
+    DeclareOutputPort("measured_rate", 1);
+  }
+  void CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const override {
+    const double rate = c.scalar_input(0) + c.scalar_input(1);
+    for (int k = 0; k < 3; ++k) out[0][static_cast<std::size_t>(k)] = 0.0;
+    out[0][0] = rate;
+    for (double& v : out[1]) v = 0.0;
+    for (std::size_t k = 0; k < 9; ++k) out[2][k] = (k % 4 == 0) ? 1.0 : 0.0;
+    out.scalar(3) = rate;
+  }
+};
+
+// Feeds the table a constant 0.25 rad/s trim and reads 0.5 as "torquer_current"; no
+// feedthrough from its case inputs, so the loop table → probe → table is not algebraic.
+class TrimSource final : public sim::Block {
+ public:
+  TrimSource() : Block("probe") {
+    DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
+    DeclareInputPort("f_ib_c", 3, /*feedthrough=*/false);
+    DeclareTimeInvariantOutputs();
+    DeclareOutputPort("torquer_current");
+    DeclareOutputPort("trim");
+  }
+  void CalcOutputs(const sim::BlockContext&, const sim::BlockOutputs& out) const override {
+    out.scalar(0) = 0.5;
+    out.scalar(1) = 0.25;
+  }
+};
+
+Procedure RateSteps(const std::vector<double>& rates) {
+  Procedure p{"rate-steps", {}};
+  for (std::size_t k = 0; k < rates.size(); ++k) {
+    const int position = static_cast<int>(k + 1);
+    p.steps.push_back(
+        {"rate " + std::to_string(position), position, Command{"table_rate", {rates[k]}}});
+    p.steps.push_back({"settle", position, Dwell{0.5}});
+    p.steps.push_back({"record", position, Record{1.0, 0.1}});
+  }
+  return p;
+}
+
+TEST(Run, CommandStepsDriveAFixtureAndFeedbackClosesThroughTheInstrument) {
+  const lab::TestRig rig = lab::Mount(std::make_shared<TrimSource>(), std::make_shared<ToyTable>(),
+                                      earth::Site::AtDegrees(45.0), {}, {{"trim", "trim"}});
+  EXPECT_TRUE(rig.attitude_input.empty());
+  RunOptions options;
+  options.readouts = {{"torquer_current", 0, "torquer_current"},
+                      {"table_measured_rate", 0, "table_rate"}};
+  options.truth = {{"case_rate", 0, "true_input_rate"}};
+  const records::TestRecord record = procedures::Run(RateSteps({0.1, -0.2}), rig, options);
+  ASSERT_EQ(record.segments.size(), 2u);
+  const double expected[2] = {0.1 + 0.25, -0.2 + 0.25};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& segment = record.segments[k];
+    EXPECT_EQ(segment.end - segment.begin, 10u);
+    for (std::size_t i = segment.begin; i < segment.end; ++i) {
+      EXPECT_DOUBLE_EQ(record.readouts[0].values[i], 0.5);
+      EXPECT_DOUBLE_EQ(record.readouts[1].values[i], expected[k]);
+      EXPECT_DOUBLE_EQ(record.truth[0].values[i], expected[k]);
+    }
+  }
+  EXPECT_NE(RateSteps({0.1}).Describe().find("set table_rate = 0.1"), std::string::npos);
+}
+
+TEST(Run, MoveToOnAFixtureWithoutAnAttitudeInputIsRefused) {
+  const lab::TestRig rig = lab::Mount(std::make_shared<TrimSource>(), std::make_shared<ToyTable>(),
+                                      earth::Site::AtDegrees(45.0), {}, {{"trim", "trim"}});
+  Procedure p = RateSteps({0.1});
+  p.steps.insert(p.steps.begin(), Step{"move", 0, MoveTo{}});
+  RunOptions options;
+  options.truth.clear();  // the probe has no random_drift
+  EXPECT_THROW((void)procedures::Run(p, rig, options), ParameterError);
+}
+
+TEST(Procedure, ValidateRejectsACommandWithoutInputOrWithANonFiniteValue) {
+  Procedure p = RateSteps({0.1});
+  std::get<Command>(p.steps[0].action).input.clear();
+  EXPECT_THROW(p.Validate(), ParameterError);
+  p = RateSteps({std::nan("")});
+  EXPECT_THROW(p.Validate(), ParameterError);
 }
 
 }  // namespace

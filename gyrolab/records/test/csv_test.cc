@@ -273,8 +273,52 @@ TEST(WriteRecordCsv, RejectsWhatTheFormatCannotHold) {
   record.segments[0].end = 1;
   EXPECT_THROW(WriteRecordCsv(record, out), ParameterError);  // sample 1 outside every segment
   record.segments[0].end = 2;
-  record.readouts.push_back(Channel{"pickoff_voltage", {0.0, 0.0}});
-  EXPECT_THROW(WriteRecordCsv(record, out), ParameterError);  // a second readout channel
+  record.readouts.push_back(Channel{"pickoff,voltage", {0.0, 0.0}});
+  EXPECT_THROW(WriteRecordCsv(record, out), ParameterError);  // a comma in a channel name
+  record.time_s = {0.0, 1.0};
+  record.readouts.clear();
+  EXPECT_THROW(WriteRecordCsv(record, out), ParameterError);  // no readout at all
+}
+
+TEST(ReadRecordCsv, ReadsReadoutColumnsInEngineeringUnitsToSi) {
+  const TestRecord record = ParseRecordCsv(
+      kHead +
+          "position,ia,oa,readout_table_rate_deg_per_s,readout_pickoff_V,readout_angle_si\n"
+          "1,Up,N,10,0.5,2\n"
+          "2,Up,N,-10,-0.5,3\n",
+      "bench.csv");
+  ASSERT_EQ(record.readouts.size(), 3u);
+  EXPECT_EQ(record.readouts[0].quantity, "table_rate_rad_per_s");
+  EXPECT_DOUBLE_EQ(record.readouts[0].values[1], -10.0 * units::deg_per_s.si());
+  EXPECT_EQ(record.readouts[1].quantity, "pickoff_V");
+  EXPECT_EQ(record.readouts[2].quantity, "angle");
+  EXPECT_EQ(record.segments.size(), 2u);
+  EXPECT_THROW((void)record.Readout("torquer_current"), InputError);
+}
+
+TEST(WriteRecordCsv, RoundTripKeepsEveryReadoutChannelBitExact) {
+  TestRecord record;
+  record.site.latitude_rad = 0.5;
+  record.readouts = {Channel{"torquer_current", {1e-3, -2.5e-4}},
+                     Channel{"table_rate_rad_per_s", {0.1, 1.0 / 3.0}},
+                     Channel{"encoder_angle", {std::nextafter(1.0, 2.0), -0.0}}};
+  Segment segment;
+  segment.position = 1;
+  segment.end = 2;
+  record.segments = {segment};
+  std::ostringstream out;
+  WriteRecordCsv(record, out);
+  EXPECT_THAT(out.str(), HasSubstr("position,ia,oa,current_mA,readout_table_rate_rad_per_s,"
+                                   "readout_encoder_angle_si\n"));
+  const TestRecord back = ParseRecordCsv(out.str(), "back.csv");
+  ASSERT_EQ(back.readouts.size(), 3u);
+  for (std::size_t c = 0; c < 3; ++c) {
+    EXPECT_EQ(back.readouts[c].quantity, record.readouts[c].quantity);
+    for (std::size_t i = 0; i < 2; ++i) {
+      EXPECT_TRUE(SameBits(back.readouts[c].values[i], record.readouts[c].values[i]))
+          << c << " " << i;
+    }
+  }
 }
 
 TEST(LoadRecordCsv, ReadsTheExampleSixPositionFile) {
@@ -314,7 +358,13 @@ TEST(ReadRecordCsvErrors, HeaderWithoutRows) {
 
 TEST(ReadRecordCsvErrors, MissingCurrentColumnNamesTheColumnsThereAre) {
   ExpectMessage(kHead + "time_s,position\n0,1\n", 2, "missing column 'current_mA'",
-                "add the torquer (capture) current in mA (header has: time_s, position)");
+                "add the torquer (capture) current in mA, or readout_<quantity>_<unit> columns "
+                "(header has: time_s, position)");
+  ExpectMessage(kHead + "position,readout_rate\n1,1\n", 2,
+                "readout column 'readout_rate' has no quantity and unit",
+                "name it readout_<quantity>_<unit>");
+  ExpectMessage(kHead + "position,current_mA,readout_torquer_current_si\n1,1,1\n", 2,
+                "gives readout channel 'torquer_current' a second time", "keep one column");
   ExpectMessage(kHead + "position,current_ma\n1,1\n", 2,
                 "found 'current_ma': column names are case-sensitive", "add the torquer");
 }

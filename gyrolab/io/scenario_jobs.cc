@@ -1,0 +1,77 @@
+#include "gyrolab/io/scenario_jobs.h"
+
+#include <fmt/format.h>
+
+#include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
+#include "gyrolab/io/scenario_sections.h"
+#include "gyrolab/io/six_position_job.h"
+#include "gyrolab/io/six_position_scenario.h"
+
+namespace gyrolab::io {
+namespace {
+
+JobOutput SixPositionOutput(SixPositionScenario scenario, std::optional<std::uint64_t> seed) {
+  if (seed) scenario.seed = *seed;
+  SixPositionJobResult result = RunSixPositionJob(scenario);
+  JobOutput out;
+  out.name = scenario.name;
+  out.procedure = result.record.procedure;
+  out.seed = scenario.seed;
+  out.figures = std::move(result.figures);
+  out.notes = result.reduction.quality_flags;
+  out.summary =
+      fmt::format("site latitude {:.4f}°, seed {}, {} samples in {} positions",
+                  (scenario.stand.site.latitude_rad * units::rad).in(units::deg), scenario.seed,
+                  result.record.time_s.size(), result.record.segments.size());
+  out.record = std::move(result.record);
+  return out;
+}
+
+JobOutput RunSixPosition(std::string_view text, const std::string& source,
+                         std::optional<std::uint64_t> seed) {
+  return SixPositionOutput(ParseSixPositionScenario(text, source), seed);
+}
+
+constexpr ScenarioJob kJobs[] = {
+    {"six-position-rate", "six-position rate test of a floated rate-integrating gyro (p. 15)",
+     &RunSixPosition},
+};
+
+std::string KnownProcedures() {
+  std::string list;
+  for (const ScenarioJob& job : kJobs) {
+    if (!list.empty()) list += ", ";
+    list += std::string(job.procedure);
+  }
+  return list;
+}
+
+}  // namespace
+
+std::span<const ScenarioJob> ScenarioJobs() { return kJobs; }
+
+JobOutput RunScenarioText(std::string_view text, const std::string& source,
+                          std::optional<std::uint64_t> seed) {
+  const toml::table root = ParseToml(text, source);
+  const std::string procedure = ScenarioProcedure(root);
+  TomlTableReader top(&root, "", source);
+  // Version-1 scenario files may omit the procedure: they are six-position rate tests.
+  const std::string name = procedure.empty() ? std::string(kJobs[0].procedure) : procedure;
+  for (const ScenarioJob& job : kJobs) {
+    if (job.procedure == name) return job.run(text, source, seed);
+  }
+  throw ConfigError(top.Table("scenario").Where("procedure") + "scenario.procedure: unknown '" +
+                    procedure + "' (known: " + KnownProcedures() + ")");
+}
+
+JobOutput RunScenarioFile(const std::string& path, std::optional<std::uint64_t> seed) {
+  return RunScenarioText(ReadScenarioText(path), path, seed);
+}
+
+JobOutput RunDefaultJob(std::optional<std::uint64_t> seed) {
+  JobOutput out = SixPositionOutput(DefaultSixPositionScenario(), seed);
+  return out;
+}
+
+}  // namespace gyrolab::io

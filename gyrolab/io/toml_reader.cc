@@ -63,6 +63,28 @@ std::optional<bool> TomlTableReader::Boolean(const std::string& key) {
   Fail(key, "must be true or false");
 }
 
+std::optional<std::vector<double>> TomlTableReader::NumberArray(const std::string& key) {
+  const toml::node* node = Node(key);
+  if (!node) return std::nullopt;
+  const toml::array* array = node->as_array();
+  if (!array) Fail(key, "must be an array of numbers, e.g. [0.01, 0.02]");
+  std::vector<double> values;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& element = *array->get(i);
+    double value;
+    if (auto f = element.value_exact<double>()) {
+      value = *f;
+    } else if (auto n = element.value_exact<std::int64_t>()) {
+      value = static_cast<double>(*n);
+    } else {
+      Fail(key, "element " + std::to_string(i + 1) + " must be a number");
+    }
+    if (!std::isfinite(value)) Fail(key, "element " + std::to_string(i + 1) + " must be finite");
+    values.push_back(value);
+  }
+  return values;
+}
+
 TomlTableReader TomlTableReader::Table(const std::string& key) {
   const toml::node* node = Node(key);
   if (node && !node->is_table()) Fail(key, "must be a table ([" + key + "])");

@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -20,6 +21,8 @@ class TomlTableReader {
   std::optional<std::int64_t> Integer(const std::string& key);
   std::optional<std::string> String(const std::string& key);
   std::optional<bool> Boolean(const std::string& key);
+  // An array of numbers (integers allowed), each finite; "[1.0, 2.5]".
+  std::optional<std::vector<double>> NumberArray(const std::string& key);
   // A sub-table (absent: a reader with present() false).
   TomlTableReader Table(const std::string& key);
   // Throws ConfigError at "source:line:column" for the first key that was never read.

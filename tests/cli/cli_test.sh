@@ -128,6 +128,10 @@ expect_fail equal_currents_5_6 "equal56.csv.*5 and 6" -- "$gyrolab" reduce six-p
 expect_fail missing_file "nope.csv" -- "$gyrolab" reduce six-position-rate --input "$work/nope.csv" --latitude 40.88
 printf '[gyro]\npreset = "navigation-grade-floated"\ndrift_bias_deg_per_hr = 0.01\n' >"$work/unknown.toml"
 expect_fail unknown_key "unknown.toml:3:.*drift_bias_deg_per_hr" -- "$gyrolab" run "$work/unknown.toml" --out "$work/out"
+printf '[scenario]\nprocedure = "gyro-populaton"\n' >"$work/typo.toml"
+expect_fail unknown_procedure "typo.toml:2:.*unknown 'gyro-populaton'.*gyro-population" -- "$gyrolab" run "$work/typo.toml" --out "$work/out"
+printf '[scenario]\nprocedure = "gyro-population"\n[population]\ngyros = 0\n' >"$work/lot.toml"
+expect_fail population_size "lot.toml:4:.*gyros.*between 2 and 100000" -- "$gyrolab" run "$work/lot.toml" --out "$work/out"
 printf '[gyro]\nfloat_inertia_g_cm2 = -1\n' >"$work/negative.toml"
 expect_fail inertia_not_positive "negative.toml:.*float_inertia" -- "$gyrolab" run "$work/negative.toml" --out "$work/out"
 printf '[site]\nlatitude_deg = 120\n' >"$work/site.toml"

@@ -1,11 +1,11 @@
 #include "gyrolab/instruments/gyro/captured_gyro.h"
 
 #include "gyrolab/blocks/basic.h"
-#include "gyrolab/blocks/noise.h"
 #include "gyrolab/blocks/state_space.h"
 #include "gyrolab/core/time.h"
 #include "gyrolab/instruments/electronics/pickoff.h"
 #include "gyrolab/instruments/gyro/float_dynamics.h"
+#include "gyrolab/instruments/gyro/random_drift.h"
 
 namespace gyrolab::instruments {
 
@@ -35,27 +35,7 @@ std::shared_ptr<const sim::Diagram> BuildCapturedFloatedGyro(const FloatedGyroPa
   b.Connect("torquer", "torque", "float", "torque");
 
   // Random drift: ARW white rate + Gauss-Markov, summed; a zero source when both are off.
-  const TimeNs noise_period = SecondsToNs(p.noise_period_s);
-  std::vector<std::string> noises;
-  if (p.angle_random_walk > 0) {
-    b.Add(std::make_shared<blocks::WhiteNoise>("angle_random_walk", p.angle_random_walk,
-                                               noise_period));
-    noises.push_back("angle_random_walk");
-  }
-  if (p.markov_sigma > 0) {
-    b.Add(std::make_shared<blocks::GaussMarkov>("markov_drift", p.markov_sigma,
-                                                p.markov_correlation_time, noise_period));
-    noises.push_back("markov_drift");
-  }
-  if (noises.empty()) {
-    b.Add(std::make_shared<blocks::Constant>("random_drift", Eigen::VectorXd::Zero(1)));
-  } else {
-    b.Add(
-        std::make_shared<blocks::Summer>("random_drift", std::vector<double>(noises.size(), 1.0)));
-    for (std::size_t i = 0; i < noises.size(); ++i) {
-      b.Connect(noises[i], "y", "random_drift", "in" + std::to_string(i));
-    }
-  }
+  AddRandomDrift(b, p);
   b.Connect("random_drift", "y", "float", "random_drift");
 
   b.ExportInput("float", "w_ib_c", "w_ib_c");

@@ -1,7 +1,10 @@
 #include "gyrolab/instruments/gyro/model_equation_gyro.h"
 
+#include <vector>
+
 #include <Eigen/Core>
 
+#include "gyrolab/blocks/basic.h"
 #include "gyrolab/instruments/gyro/model_equation.h"
 #include "gyrolab/instruments/gyro/random_drift.h"
 
@@ -26,13 +29,24 @@ void ModelEquationCapture::CalcOutputs(const sim::BlockContext& c,
 }
 
 std::shared_ptr<const sim::Diagram> BuildModelEquationGyro(const FloatedGyroParameters& p,
-                                                           const std::string& name) {
+                                                           const std::string& name,
+                                                           const DriftFaults& faults) {
   sim::DiagramBuilder b(name);
   b.Add(std::make_shared<ModelEquationCapture>("capture", p));
   const std::string random_drift = AddRandomDrift(b, p);
-  b.Connect(random_drift, "y", "capture", "random_drift");
   b.ExportInput("capture", "w_ib_c", "w_ib_c");
   b.ExportInput("capture", "f_ib_c", "f_ib_c");
+  if (faults.any()) {
+    b.Add(std::make_shared<DriftFaultsBlock>("faults", faults));
+    b.Add(std::make_shared<blocks::Summer>("total_drift", std::vector<double>{1.0, 1.0}));
+    b.Connect(random_drift, "y", "total_drift", "in0");
+    b.Connect("faults", "fault_drift", "total_drift", "in1");
+    b.Connect("total_drift", "y", "capture", "random_drift");
+    b.ExportInput("faults", "f_ib_c", "f_ib_c");
+    b.ExportOutput("faults", "fault_drift", "fault_drift");
+  } else {
+    b.Connect(random_drift, "y", "capture", "random_drift");
+  }
   b.ExportOutput("capture", "torquer_current", "torquer_current");
   b.ExportOutput(random_drift, "y", "random_drift");
   return b.Build();

@@ -7,10 +7,12 @@
 //
 // No float dynamics, loop bandwidth or stops: the current follows the input instantly (read
 // it through an integrating meter, as in the lab). Inputs: w_ib_c (3), f_ib_c (3), case axes
-// IA, OA, SA. Outputs: torquer_current (A), random_drift (rad/s, the injected truth).
+// IA, OA, SA. Outputs: torquer_current (A), random_drift (rad/s, the injected truth), and
+// fault_drift (rad/s) when faults are injected.
 #include <memory>
 #include <string>
 
+#include "gyrolab/instruments/gyro/drift_faults.h"
 #include "gyrolab/instruments/gyro/floated_gyro_parameters.h"
 #include "gyrolab/sim/block.h"
 #include "gyrolab/sim/diagram.h"
@@ -27,7 +29,10 @@ class ModelEquationCapture final : public sim::Block {
   FloatedGyroParameters p_;
 };
 
+// With `faults` (drift_faults.h) enabled, their drift joins the random drift and is also
+// exported as output fault_drift (truth).
 std::shared_ptr<const sim::Diagram> BuildModelEquationGyro(const FloatedGyroParameters& p,
-                                                           const std::string& name = "gyro");
+                                                           const std::string& name = "gyro",
+                                                           const DriftFaults& faults = {});
 
 }  // namespace gyrolab::instruments

@@ -1,11 +1,15 @@
 // gyrolab allan --input FILE --data KIND --units U [--rate-hz F] [--taus GRID]
 //               [--stats oadev,mdev,…] [--confidence 0.683] [--json] [--out DIR]
+//               [--fit [--fit-terms q,n,b,k,r,gm,sin] [--fit-markov-time S]
+//                [--fit-sinusoid-frequency HZ] [--fit-selection significance|bic|none]]
 // The Allan-variance family (NIST SP 1065) with χ² confidence intervals from Greenhall's
 // equivalent degrees of freedom and the identified power-law noise at each τ.
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -34,11 +38,95 @@ struct AllanCli {
   std::string out;
   bool json = false;
   bool fit = false;
+  std::vector<std::string> fit_terms;  // empty: q, n, b, k, r
+  double fit_markov_time_s = 0.0;      // > 0: fixed T_c, else searched
+  double fit_sinusoid_hz = 0.0;        // > 0: fixed f0, else searched
+  std::string fit_selection = "significance";
 };
+
+// --fit-terms keys: the IEEE 952 letters, the library's term keys, and the common
+// abbreviations (gyro and accelerometer).
+std::optional<reduction::noise::NoiseTerm> ParseNoiseTerm(const std::string& key) {
+  using reduction::noise::NoiseTerm;
+  const std::pair<const char*, NoiseTerm> names[] = {
+      {"q", NoiseTerm::kQuantization},
+      {"quantization", NoiseTerm::kQuantization},
+      {"n", NoiseTerm::kAngleRandomWalk},
+      {"arw", NoiseTerm::kAngleRandomWalk},
+      {"vrw", NoiseTerm::kAngleRandomWalk},
+      {"angle_random_walk", NoiseTerm::kAngleRandomWalk},
+      {"velocity_random_walk", NoiseTerm::kAngleRandomWalk},
+      {"b", NoiseTerm::kBiasInstability},
+      {"bias_instability", NoiseTerm::kBiasInstability},
+      {"k", NoiseTerm::kRateRandomWalk},
+      {"rrw", NoiseTerm::kRateRandomWalk},
+      {"rate_random_walk", NoiseTerm::kRateRandomWalk},
+      {"acceleration_random_walk", NoiseTerm::kRateRandomWalk},
+      {"r", NoiseTerm::kRateRamp},
+      {"ramp", NoiseTerm::kRateRamp},
+      {"rate_ramp", NoiseTerm::kRateRamp},
+      {"acceleration_ramp", NoiseTerm::kRateRamp},
+      {"gm", NoiseTerm::kGaussMarkov},
+      {"markov", NoiseTerm::kGaussMarkov},
+      {"gauss_markov", NoiseTerm::kGaussMarkov},
+      {"sin", NoiseTerm::kSinusoid},
+      {"sinusoid", NoiseTerm::kSinusoid}};
+  for (const auto& [name, term] : names) {
+    if (key == name) return term;
+  }
+  return std::nullopt;
+}
+
+// The fit options of the command line; throws InputError for an unknown or repeated term, a
+// fixed shape without its term, or a negative shape.
+reduction::noise::NoiseFitOptions FitOptions(const AllanCli& o) {
+  using reduction::noise::NoiseTerm;
+  reduction::noise::NoiseFitOptions options;
+  if (!o.fit_terms.empty()) {
+    options.terms.clear();
+    for (const auto& key : o.fit_terms) {
+      const auto term = ParseNoiseTerm(key);
+      if (!term) {
+        throw InputError("--fit-terms: unknown noise term '" + key +
+                         "'; use q (quantization), n (angle/velocity random walk), b (bias "
+                         "instability), k (rate/acceleration random walk), r (ramp), gm "
+                         "(Gauss-Markov), sin (sinusoid)");
+      }
+      if (std::find(options.terms.begin(), options.terms.end(), *term) != options.terms.end()) {
+        throw InputError("--fit-terms: '" + key + "' names the " +
+                         std::string(reduction::noise::NoiseTermKey(*term)) +
+                         " term a second time; list each term once");
+      }
+      options.terms.push_back(*term);
+    }
+  }
+  auto has = [&](NoiseTerm t) {
+    return std::find(options.terms.begin(), options.terms.end(), t) != options.terms.end();
+  };
+  if (!(o.fit_markov_time_s >= 0) || !std::isfinite(o.fit_markov_time_s)) {
+    throw InputError("--fit-markov-time must be a positive number of seconds");
+  }
+  if (!(o.fit_sinusoid_hz >= 0) || !std::isfinite(o.fit_sinusoid_hz)) {
+    throw InputError("--fit-sinusoid-frequency must be a positive number of Hz");
+  }
+  if (o.fit_markov_time_s > 0 && !has(NoiseTerm::kGaussMarkov)) {
+    throw InputError("--fit-markov-time fixes the Gauss-Markov term: add gm to --fit-terms");
+  }
+  if (o.fit_sinusoid_hz > 0 && !has(NoiseTerm::kSinusoid)) {
+    throw InputError("--fit-sinusoid-frequency fixes the sinusoid: add sin to --fit-terms");
+  }
+  options.markov_correlation_time_s = o.fit_markov_time_s;
+  options.sinusoid_frequency_hz = o.fit_sinusoid_hz;
+  options.selection = o.fit_selection == "none"  ? reduction::noise::SelectionRule::kNone
+                      : o.fit_selection == "bic" ? reduction::noise::SelectionRule::kBic
+                                                 : reduction::noise::SelectionRule::kSignificance;
+  return options;
+}
 
 // IEEE Std 952 Annex C noise terms fitted jointly to the overlapping Allan variance of the
 // record on an octave grid, and the classic slope read-off beside them ("readoff_…").
 Figures FitNoise(const a::PhaseSeries& series, const io::AnalysisInput& in,
+                 const reduction::noise::NoiseFitOptions& options, nlohmann::json& fit_json,
                  std::vector<std::string>& notes) {
   if (in.kind == io::DataKind::kPhase || in.kind == io::DataKind::kFrequency) {
     throw InputError(
@@ -56,8 +144,23 @@ Figures FitNoise(const a::PhaseSeries& series, const io::AnalysisInput& in,
   curve.sample_count = series.size() - 1;
   curve.sample_period_s = in.tau0_s;
   const bool gyro = in.is_gyro();
-  const auto fit = reduction::noise::FitNoiseModel(curve);
+  const auto fit = reduction::noise::FitNoiseModel(curve, options);
   Figures figures = fit.ToFigures(gyro);
+  std::vector<std::string> requested, dropped;
+  for (const auto term : options.terms) {
+    requested.emplace_back(reduction::noise::NoiseTermKey(term));
+  }
+  for (const auto term : fit.dropped) dropped.emplace_back(reduction::noise::NoiseTermKey(term));
+  fit_json = {
+      {"terms", requested},
+      {"dropped", dropped},
+      {"selection", options.selection == reduction::noise::SelectionRule::kNone  ? "none"
+                    : options.selection == reduction::noise::SelectionRule::kBic ? "bic"
+                                                                                 : "significance"},
+      {"instrument", gyro ? "gyro" : "accelerometer"},
+      {"chi2_per_dof", fit.chi2_per_dof},
+      {"generalized_chi2_per_dof", fit.generalized_chi2_per_dof},
+      {"dof", fit.dof}};
   figures.push_back(
       {"fit_chi2_per_dof", fit.chi2_per_dof, "1", std::nan(""), {}, "goodness of the joint fit"});
   for (const auto& flag : fit.quality_flags) notes.push_back("noise fit: " + flag);
@@ -127,6 +230,7 @@ int RunAllan(const AllanCli& o) {
     }
     statistics.push_back(*s);
   }
+  const reduction::noise::NoiseFitOptions fit_options = FitOptions(o);
   const LoadedInput loaded = LoadAnalysisInput(o.series, o.series.inputs.front());
   const io::AnalysisInput& in = loaded.input;
   std::vector<std::string> notes = loaded.notes;
@@ -192,8 +296,10 @@ int RunAllan(const AllanCli& o) {
     statistics_json[std::string(a::StatisticKey(statistic))] = j;
   }
   Figures figures;
-  if (o.fit) figures = FitNoise(series, in, notes);
+  nlohmann::json fit_json;
+  if (o.fit) figures = FitNoise(series, in, fit_options, fit_json, notes);
   nlohmann::json doc = io::ResultDocument("allan", figures);
+  if (o.fit) doc["fit"] = fit_json;
   doc["statistics"] = statistics_json;
   doc["confidence"] = o.confidence;
   doc["points"] = n;
@@ -223,9 +329,25 @@ Action AddAllanCommand(CLI::App& app) {
                   "mtotdev, ttotdev, htotdev, theo1; comma-separated")
       ->delimiter(',');
   cmd->add_option("--confidence", o->confidence, "confidence of the χ² intervals (0.683)");
-  cmd->add_flag("--fit", o->fit,
-                "fit quantization, angle/velocity random walk, bias "
-                "instability, rate random walk and ramp (IEEE Std 952)");
+  auto* fit = cmd->add_flag("--fit", o->fit,
+                            "fit the noise terms (IEEE Std 952): by default quantization, "
+                            "angle/velocity random walk, bias instability, rate/acceleration "
+                            "random walk and ramp");
+  cmd->add_option("--fit-terms", o->fit_terms,
+                  "terms of --fit, comma-separated: q, n, b, k, r (default), gm "
+                  "(first-order Gauss-Markov), sin (sinusoid)")
+      ->delimiter(',')
+      ->needs(fit);
+  cmd->add_option("--fit-markov-time", o->fit_markov_time_s,
+                  "fix the Gauss-Markov correlation time, s (default: searched)")
+      ->needs(fit);
+  cmd->add_option("--fit-sinusoid-frequency", o->fit_sinusoid_hz,
+                  "fix the sinusoid frequency, Hz (default: searched)")
+      ->needs(fit);
+  cmd->add_option("--fit-selection", o->fit_selection,
+                  "significance (default: drop terms below 2σ), bic, or none (keep all)")
+      ->check(CLI::IsMember({"significance", "bic", "none"}))
+      ->needs(fit);
   cmd->add_option("--out", o->out, "directory for result.json");
   cmd->add_flag("--json", o->json, "print one JSON document on stdout");
   return [o]() { return RunAllan(*o); };

@@ -2,6 +2,7 @@
 // Command-line options shared by the drift-analysis commands (allan, drift, psd): which file,
 // how to read it, what the samples are. The data kind and unit are required: gyrolab never
 // guesses whether a column is rate, angle or phase.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,11 @@ struct SeriesCli {
   double scale = 1.0;
   double rate_hz = 0.0;
   std::string gaps = "refuse";
+  // --format record: the channel, the scale factor of a current channel (declared unit per
+  // mA; NaN when not given) and the one segment to read (1-based; 0 = all).
+  std::string channel;
+  double scale_factor = std::numeric_limits<double>::quiet_NaN();
+  std::size_t record_segment = 0;
 };
 
 void AddSeriesOptions(CLI::App* cmd, SeriesCli& o, bool several_inputs);

@@ -203,11 +203,13 @@ using TorquePerCurrent = Quantity<4, 2, -4, -2, 0>;  // torquer scale factor, N�
 // Noise coefficients. A white rate noise of two-sided PSD S₂ = N² (rad²/s²/Hz; one-sided
 // S₁ = 2N², IEEE Std 952 uses the two-sided form) has angle random walk N rad/√s, so a rate
 // noise density (rad/s)/√Hz is the same type as an angle random walk.
-using AngleRandomWalk = Quantity<0, 0, -1, 0, 0>;     // rad/√s = (rad/s)/√Hz
-using RateRandomWalk = Quantity<0, 0, -3, 0, 0>;      // rad/s/√s
-using VelocityRandomWalk = Quantity<2, 0, -3, 0, 0>;  // m/s/√s = (m/s²)/√Hz
-using RateNoiseDensity = AngleRandomWalk;             // (rad/s)/√Hz
-using AccelerationNoiseDensity = VelocityRandomWalk;  // (m/s²)/√Hz
+using AngleRandomWalk = Quantity<0, 0, -1, 0, 0>;         // rad/√s = (rad/s)/√Hz
+using RateRandomWalk = Quantity<0, 0, -3, 0, 0>;          // rad/s/√s
+using VelocityRandomWalk = Quantity<2, 0, -3, 0, 0>;      // m/s/√s = (m/s²)/√Hz
+using AccelerationRandomWalk = Quantity<2, 0, -5, 0, 0>;  // m/s²/√s = m/s^2.5
+using AccelerationRate = Quantity<2, 0, -6, 0, 0>;        // m/s³ (an accelerometer bias ramp)
+using RateNoiseDensity = AngleRandomWalk;                 // (rad/s)/√Hz
+using AccelerationNoiseDensity = VelocityRandomWalk;      // (m/s²)/√Hz
 
 // Acceleration-sensitive drift coefficients of a gyro (handbook eq 46: U_s, U_i in °/h/g, the
 // anisoelastic coefficient S in °/h/g²).
@@ -285,6 +287,8 @@ inline constexpr AngleRandomWalk deg_per_sqrt_h = deg / sqrt_h;
 inline constexpr RateNoiseDensity deg_per_h_per_sqrt_hz = deg_per_h / sqrt_hz;
 inline constexpr RateNoiseDensity rad_per_s_per_sqrt_hz = rad_per_s / sqrt_hz;
 inline constexpr RateRandomWalk deg_per_h_per_sqrt_h = deg_per_h / sqrt_h;
+// Rate ramp, °/h per hour (°/h²).
+inline constexpr AngularAcceleration deg_per_h_per_h = deg_per_h / hour;
 
 // Acceleration. Standard gravity g0 = 9.80665 m/s² exactly (3rd CGPM, 1901); mg and ug are
 // milli- and micro-g0, not local g.
@@ -300,6 +304,13 @@ inline constexpr Velocity ft_per_s = ft / s;
 // Accelerometer noise.
 inline constexpr VelocityRandomWalk m_per_s_per_sqrt_h = m_per_s / sqrt_h;
 inline constexpr AccelerationNoiseDensity ug_per_sqrt_hz = ug / sqrt_hz;
+// Acceleration random walk: m/s/h^1.5 = (m/s)/(h·√h) = (1/216000) m/s²/√s, and µg/√h
+// (1 µg/√h = 9.80665e-6/60 m/s²/√s = 3600 · 9.80665e-6 m/s/h^1.5 = 0.0353039 m/s/h^1.5).
+inline constexpr AccelerationRandomWalk m_per_s_per_h_per_sqrt_h = m_per_s / (hour * sqrt_h);
+inline constexpr AccelerationRandomWalk ug_per_sqrt_h = ug / sqrt_h;
+// Acceleration ramp (bias rate of change): µg per second, µg per hour.
+inline constexpr AccelerationRate ug_per_s = ug / s;
+inline constexpr AccelerationRate ug_per_h = ug / hour;
 
 // Acceleration-sensitive gyro drift: rate per standard g, per standard g squared.
 inline constexpr RatePerAcceleration deg_per_h_per_g = deg_per_h / g0;

@@ -116,6 +116,20 @@ AnalysisInput PrepareAnalysisInput(const Series& series, DataKind kind, const st
   in.kind = kind;
   in.tau0_s = 1.0 / sample_rate_hz;
   const units::NamedUnit input = Unit(unit, InputQuantity(kind), "--units");
+  if (series.si_values && input.si != 1.0) {
+    // A record's truth channel is SI by the format: the declared unit must say so.
+    std::string si_name;
+    for (const std::string_view name : units::UnitNames(InputQuantity(kind))) {
+      if (units::FindUnit(name)->si == 1.0) {
+        si_name = std::string(name);
+        break;
+      }
+    }
+    throw InputError(fmt::format(
+        "--units {}: {} channel '{}' holds SI values; declare --units {} (and choose the "
+        "reported unit with --output-units)",
+        unit, series.source, series.column, si_name));
+  }
   // Output units: named, or the defaults of the header.
   std::string out_name = output_unit;
   if (out_name.empty()) {

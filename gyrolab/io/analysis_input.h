@@ -49,7 +49,8 @@ struct AnalysisInput {
 };
 
 // Throws InputError naming the option: a unit that does not measure the kind's quantity,
-// a non-positive sample rate, fewer than 2 samples.
+// a non-SI unit for a series whose values are SI by definition (Series::si_values: a record's
+// truth channel), a non-positive sample rate, fewer than 2 samples.
 AnalysisInput PrepareAnalysisInput(const Series& series, DataKind kind, const std::string& unit,
                                    double sample_rate_hz, const std::string& output_unit = "");
 

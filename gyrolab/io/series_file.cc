@@ -13,6 +13,7 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/memory.h"
 #include "gyrolab/io/hdf5_series.h"
+#include "gyrolab/io/record_series.h"
 
 namespace gyrolab::io {
 namespace {
@@ -167,7 +168,8 @@ SeriesFormat ParseSeriesFormat(const std::string& name) {
   if (name == "f32") return SeriesFormat::kFloat32;
   if (name == "i32") return SeriesFormat::kInt32;
   if (name == "hdf5") return SeriesFormat::kHdf5;
-  throw InputError("--format " + name + ": unknown; use text, f64, f32, i32 or hdf5");
+  if (name == "record") return SeriesFormat::kRecord;
+  throw InputError("--format " + name + ": unknown; use text, f64, f32, i32, hdf5 or record");
 }
 
 Series ParseTextSeries(const std::string& text, const std::string& source,
@@ -311,6 +313,8 @@ Series ReadSeries(const std::string& path, const SeriesReadOptions& options) {
       return ReadBinary<std::int32_t>(path, options.scale);
     case SeriesFormat::kHdf5:
       return ReadHdf5Series(path, options.column, options.scale);
+    case SeriesFormat::kRecord:
+      return ReadRecordSeries(path, options);
   }
   throw InputError(path + ": unknown format");
 }

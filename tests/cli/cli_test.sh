@@ -20,7 +20,7 @@ expect_fail() {
   if [[ $rc -ne 2 ]]; then
     echo "FAIL $name: exit code $rc, expected 2"; cat "$work/stderr"; failures=$((failures + 1)); return
   fi
-  if ! grep -Eq "$pattern" "$work/stderr"; then
+  if ! grep -Eq -e "$pattern" "$work/stderr"; then
     echo "FAIL $name: message does not match /$pattern/:"; cat "$work/stderr"
     failures=$((failures + 1)); return
   fi
@@ -210,6 +210,124 @@ expect_ok allan_tau_dropped -- "$gyrolab" allan --input "$work/drift.csv" --data
 grep -q "dropped" "$work/stdout" || { echo "FAIL allan_tau_dropped: no note"; failures=$((failures + 1)); }
 expect_fail allan_hdf5_missing "no dataset '/nope'" -- "$gyrolab" allan --input "$work/noise.h5" --format hdf5 --column /nope --data rate --units deg/h --rate-hz 100 --out "$work/out"
 expect_fail allan_all_too_big "O\(N²\)" -- "$gyrolab" allan --input "$work/noise.h5" --format hdf5 --column /rate_deg_per_h --data rate --units deg/h --rate-hz 100 --taus all --out "$work/out"
+
+# --- accelerometer noise, fit terms (issue 3) ----------------------------------------------
+# Round trip: accelerometer noise with known coefficients → allan --fit → within 3σ.
+expect_ok simulate_accel -- "$gyrolab" simulate-noise --instrument accel --output "$work/accel.f64" --format f64 --rate-hz 100 --samples 1000000 --vrw 0.02 --bias-instability 20 --acceleration-random-walk 8 --quantization 2e-5 --seed 7 --json
+cp "$work/stdout" "$work/accel_injected.json"
+expect_ok allan_fit_accel -- "$gyrolab" allan --input "$work/accel.f64" --format f64 --data specific-force --units m/s^2 --rate-hz 100 --fit --json
+python3 - "$work/accel_injected.json" "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+injected = {x["name"]: x for x in json.load(open(sys.argv[1]))["figures"]}
+doc = json.load(open(sys.argv[2]))
+f = {x["name"]: x for x in doc["figures"]}
+assert doc["fit"]["instrument"] == "accelerometer", doc["fit"]
+units = {"quantization": "m/s", "velocity_random_walk": "m/s/sqrt(h)", "bias_instability": "ug",
+         "acceleration_random_walk": "m/s/sqrt(h)/h"}
+for name, unit in units.items():
+    x, t = f[name], injected[name]
+    assert x["unit"] == unit == t["unit"], (x, t)
+    assert abs(x["value"] - t["value"]) < 3 * x["uncertainty"], (x, t)
+assert "angle_random_walk" not in f and "rate_random_walk" not in f
+assert f["velocity_random_walk_density"]["unit"] == "m/s^2/sqrt(Hz)"
+PY
+# Velocity increments in a text file, read back through its time column.
+expect_ok simulate_accel_increments -- "$gyrolab" simulate-noise --instrument accel --data velocity-increment --units m/s --output "$work/dv.csv" --rate-hz 100 --samples 200000 --vrw 0.05 --seed 2
+head -2 "$work/dv.csv" | grep -q "^time_s,velocity_increment_m_per_s$" || { echo "FAIL dv.csv header"; failures=$((failures + 1)); }
+expect_ok allan_fit_increments -- "$gyrolab" allan --input "$work/dv.csv" --data velocity-increment --units m/s --fit --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+f = {x["name"]: x for x in json.load(open(sys.argv[1]))["figures"]}
+n = f["velocity_random_walk"]
+assert n["unit"] == "m/s/sqrt(h)" and abs(n["value"] - 0.05) < 3 * n["uncertainty"], n
+PY
+# Gauss-Markov term: σ and correlation time recovered within 3σ.
+expect_ok simulate_gauss_markov -- "$gyrolab" simulate-noise --output "$work/gm.f64" --format f64 --rate-hz 100 --samples 500000 --arw 0.005 --markov-sigma 0.05 --markov-time 20 --seed 3
+expect_ok allan_fit_gauss_markov -- "$gyrolab" allan --input "$work/gm.f64" --format f64 --data rate --units deg/h --rate-hz 100 --fit --fit-terms n,gm --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+assert doc["fit"]["terms"] == ["angle_random_walk", "gauss_markov"], doc["fit"]
+for name, truth, unit in (("angle_random_walk", 0.005, "deg/sqrt(h)"), ("markov_sigma", 0.05, "deg/h"),
+                          ("markov_correlation_time", 20.0, "s")):
+    x = f[name]
+    assert x["unit"] == unit and abs(x["value"] - truth) < 3 * x["uncertainty"], x
+PY
+# Sinusoid: amplitude and frequency (their stated uncertainty omits the noise × sinusoid
+# cross-term of the library's covariance, so the check is relative: 2 % and 1 %).
+expect_ok simulate_sinusoid -- "$gyrolab" simulate-noise --output "$work/sin.f64" --format f64 --rate-hz 10 --samples 200000 --arw 0.0005 --sinusoid-amplitude 0.1 --sinusoid-frequency 0.01 --seed 1
+expect_ok allan_fit_sinusoid -- "$gyrolab" allan --input "$work/sin.f64" --format f64 --data rate --units deg/h --rate-hz 10 --fit --fit-terms n,sin --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+f = {x["name"]: x for x in json.load(open(sys.argv[1]))["figures"]}
+a, fr = f["sinusoid_amplitude"], f["sinusoid_frequency"]
+assert a["unit"] == "deg/h" and abs(a["value"] / 0.1 - 1) < 0.02, a
+assert fr["unit"] == "Hz" and abs(fr["value"] / 0.01 - 1) < 0.01 and fr["uncertainty"] > 0, fr
+PY
+expect_fail fit_unknown_term "--fit-terms: unknown noise term 'x'" -- "$gyrolab" allan --input "$work/gm.f64" --format f64 --data rate --units deg/h --rate-hz 100 --fit --fit-terms n,x --out "$work/out"
+expect_fail fit_repeated_term "'arw' names the angle_random_walk term a second time" -- "$gyrolab" allan --input "$work/gm.f64" --format f64 --data rate --units deg/h --rate-hz 100 --fit --fit-terms n,arw --out "$work/out"
+expect_fail fit_terms_need_fit "--fit-terms requires --fit" -- "$gyrolab" allan --input "$work/gm.f64" --format f64 --data rate --units deg/h --rate-hz 100 --fit-terms n,gm --out "$work/out"
+expect_fail fit_markov_time_needs_gm "add gm to --fit-terms" -- "$gyrolab" allan --input "$work/gm.f64" --format f64 --data rate --units deg/h --rate-hz 100 --fit --fit-markov-time 20 --out "$work/out"
+expect_fail fit_unknown_selection "--fit-selection" -- "$gyrolab" allan --input "$work/gm.f64" --format f64 --data rate --units deg/h --rate-hz 100 --fit --fit-selection aic --out "$work/out"
+expect_fail simulate_gyro_term_on_accel "--arw is a gyro term" -- "$gyrolab" simulate-noise --instrument accel --output "$work/out/x.f64" --rate-hz 100 --samples 100 --arw 0.1
+expect_fail simulate_accel_term_on_gyro "--vrw is an accelerometer term" -- "$gyrolab" simulate-noise --output "$work/out/x.f64" --rate-hz 100 --samples 100 --vrw 0.1
+expect_fail simulate_accel_wrong_unit "--units deg/h: measures another quantity" -- "$gyrolab" simulate-noise --instrument accel --units deg/h --output "$work/out/x.f64" --rate-hz 100 --samples 100
+expect_fail simulate_accel_wrong_data "--data rate: an accelerometer" -- "$gyrolab" simulate-noise --instrument accel --data rate --output "$work/out/x.f64" --rate-hz 100 --samples 100
+expect_fail simulate_unknown_instrument "--instrument" -- "$gyrolab" simulate-noise --instrument laser --output "$work/out/x.f64" --rate-hz 100 --samples 100
+expect_fail simulate_negative_coefficient "--vrw -0.1: noise coefficients must be finite and >= 0" -- "$gyrolab" simulate-noise --instrument accel --vrw -0.1 --output "$work/out/x.f64" --rate-hz 100 --samples 100
+expect_fail simulate_two_accel_walks "acceleration random walk once" -- "$gyrolab" simulate-noise --instrument accel --acceleration-random-walk 1 --acceleration-random-walk-ug 1 --output "$work/out/x.f64" --rate-hz 100 --samples 100
+
+# --- test records as analysis input (issue 3) -------------------------------------------------
+# The six-position record of run_short_json: segment 3 (position 3) of the torquer current,
+# times 0.6 deg/h/mA, equals the same samples given as a text file (to rounding: the record
+# holds amperes, the text milliamperes).
+record="$work/run/record.csv"
+python3 - "$record" "$work/position3.csv" <<'PY'
+import sys
+lines = [l for l in open(sys.argv[1]) if not l.startswith("#")]
+cols = lines[0].strip().split(",")
+p, c, t = cols.index("position"), cols.index("current_mA"), cols.index("time_s")
+with open(sys.argv[2], "w") as f:
+    f.write("time_s,current_mA\n")
+    for l in lines[1:]:
+        cells = l.strip().split(",")
+        if cells[p] == "3":
+            f.write(f"{cells[t]},{cells[c]}\n")
+PY
+expect_ok allan_record -- "$gyrolab" allan --input "$record" --format record --channel torquer_current --scale-factor 0.6 --record-segment 3 --data rate --units deg/h --stats oadev,mdev,totdev --json
+cp "$work/stdout" "$work/allan_record.json"
+expect_ok allan_record_as_text -- "$gyrolab" allan --input "$work/position3.csv" --column current_mA --scale 0.6 --data rate --units deg/h --stats oadev,mdev,totdev --json
+python3 - "$work/allan_record.json" "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+a, b = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert a["points"] == b["points"] == 201 and abs(a["tau0_s"] - 0.1) < 1e-12, (a["points"], a["tau0_s"])
+assert abs(a["tau0_s"] / b["tau0_s"] - 1) < 1e-12
+for key in ("oadev", "mdev", "totdev"):
+    sa, sb = a["statistics"][key], b["statistics"][key]
+    assert sa["tau_s"] == sb["tau_s"] and sa["terms"] == sb["terms"], key
+    for x, y in zip(sa["deviation"], sb["deviation"]):
+        assert abs(x / y - 1) < 1e-12, (key, x, y)
+PY
+expect_ok drift_record -- "$gyrolab" drift --input "$record" --format record --channel torquer_current --scale-factor 0.6 --record-segment 3 --data rate --units deg/h --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, math, sys
+f = {x["name"]: x for x in json.load(open(sys.argv[1]))["figures"]}
+# Position 3 (IA Up) senses the vertical earth rate, 15.041 sin(40.88°) = 9.844 deg/h.
+up = 7.292115e-5 * 180 / math.pi * 3600 * math.sin(math.radians(40.88))
+assert f["mean"]["unit"] == "deg/h" and abs(f["mean"]["value"] - up) < 0.1, f["mean"]
+PY
+expect_ok psd_record -- "$gyrolab" psd --input "$record" --format record --channel true_random_drift --data rate --units rad/s --output-units deg/h --record-segment 2 --segment 64
+expect_fail record_no_channel "no channel 'nope'; readout channels: torquer_current" -- "$gyrolab" allan --input "$record" --format record --channel nope --data rate --units deg/h --out "$work/out"
+expect_fail record_channel_missing "needs --channel" -- "$gyrolab" allan --input "$record" --format record --data rate --units deg/h --out "$work/out"
+expect_fail record_current_without_factor "current \(A\); give --scale-factor" -- "$gyrolab" drift --input "$record" --format record --channel torquer_current --record-segment 1 --data rate --units deg/h --out "$work/out"
+expect_fail record_units_not_declared "--units is required" -- "$gyrolab" allan --input "$record" --format record --channel torquer_current --scale-factor 0.6 --data rate --out "$work/out"
+expect_fail record_truth_not_si "declare --units rad/s" -- "$gyrolab" allan --input "$record" --format record --channel true_random_drift --record-segment 1 --data rate --units deg/h --out "$work/out"
+expect_fail record_factor_on_si "holds SI values already" -- "$gyrolab" psd --input "$record" --format record --channel true_random_drift --scale-factor 2 --data rate --units rad/s --out "$work/out"
+expect_fail record_segment_range "--record-segment 9: the record has 6 segment" -- "$gyrolab" allan --input "$record" --format record --channel torquer_current --scale-factor 0.6 --record-segment 9 --data rate --units deg/h --out "$work/out"
+expect_fail record_gaps "gap.*--record-segment N" -- "$gyrolab" allan --input "$record" --format record --channel torquer_current --scale-factor 0.6 --data rate --units deg/h --out "$work/out"
+expect_fail record_options_need_format "add --format record" -- "$gyrolab" allan --input "$record" --channel torquer_current --data rate --units deg/h --out "$work/out"
+expect_fail record_with_column "not --column" -- "$gyrolab" allan --input "$record" --format record --column current_mA --data rate --units deg/h --out "$work/out"
 
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -293,6 +293,17 @@ TEST(Units, RateRandomWalkAndVelocityRandomWalkUseRootHours) {
   EXPECT_TRUE(NearRel(ug_per_sqrt_hz.in(m_per_s_per_sqrt_h), 9.80665e-6 * 60.0, kExactRel));
 }
 
+TEST(Units, AccelerationRandomWalkAndRampsUseHours) {
+  // m/s/h^1.5 = (1/3600)(1/60) m/s²/√s; µg/√h = 9.80665e-6/60 m/s²/√s = 0.0353 m/s/h^1.5.
+  EXPECT_TRUE(NearRel(m_per_s_per_h_per_sqrt_h.si(), 1.0 / 216000.0, kExactRel));
+  EXPECT_TRUE(NearRel(ug_per_sqrt_h.si(), 9.80665e-6 / 60.0, kExactRel));
+  EXPECT_TRUE(NearRel(ug_per_sqrt_h.in(m_per_s_per_h_per_sqrt_h), 9.80665e-6 * 3600.0, kExactRel));
+  EXPECT_TRUE(NearRel(ug_per_s.si(), 9.80665e-6, kExactRel));
+  EXPECT_TRUE(NearRel(ug_per_s.in(ug_per_h), 3600.0, kExactRel));
+  // °/h² = (π/180)/3600² rad/s².
+  EXPECT_TRUE(NearRel(deg_per_h_per_h.si(), std::numbers::pi / 180.0 / 3600.0 / 3600.0, kExactRel));
+}
+
 TEST(Units, StandardGravityIsExactly9Point80665MetresPerSecondSquared) {
   // 3rd CGPM (1901): exact, and the double nearest 9.80665 with no arithmetic in between.
   EXPECT_EQ(g0.si(), 9.80665);

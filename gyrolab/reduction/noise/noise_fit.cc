@@ -866,7 +866,7 @@ FigureUnit UnitOf(const std::string& name, bool gyro) {
               "rate random walk K (σ = K √(τ/3))"};
     }
     if (name == "rate_ramp") {
-      return {name, "deg/h/h", (u::deg_per_h / u::hour).si(), "rate ramp R (σ = R τ/√2)"};
+      return {name, "deg/h/h", u::deg_per_h_per_h.si(), "rate ramp R (σ = R τ/√2)"};
     }
     if (name == "markov_sigma") {
       return {name, "deg/h", u::deg_per_h.si(), "Gauss-Markov rate noise σ (stationary)"};
@@ -886,11 +886,11 @@ FigureUnit UnitOf(const std::string& name, bool gyro) {
       return {name, "ug", u::ug.si(), "bias instability B (σ floor 0.664 B)"};
     }
     if (name == "rate_random_walk") {
-      return {"acceleration_random_walk", "m/s/sqrt(h)/h", (u::m_per_s_per_sqrt_h / u::hour).si(),
+      return {"acceleration_random_walk", "m/s/sqrt(h)/h", u::m_per_s_per_h_per_sqrt_h.si(),
               "acceleration random walk K (σ = K √(τ/3))"};
     }
     if (name == "rate_ramp") {
-      return {"acceleration_ramp", "ug/s", (u::ug / u::s).si(), "acceleration ramp R (σ = R τ/√2)"};
+      return {"acceleration_ramp", "ug/s", u::ug_per_s.si(), "acceleration ramp R (σ = R τ/√2)"};
     }
     if (name == "markov_sigma") {
       return {name, "ug", u::ug.si(), "Gauss-Markov acceleration noise σ (stationary)"};

@@ -1,5 +1,6 @@
 # Integration tests: round trips across layers (scenario → simulation → record → reduction).
-add_executable(gyrolab_integration_test integration/six_position_round_trip_test.cc)
+add_executable(gyrolab_integration_test integration/six_position_round_trip_test.cc
+                                        integration/drift_faults_test.cc)
 target_compile_options(gyrolab_integration_test PRIVATE ${GYROLAB_WARNINGS})
 target_link_libraries(gyrolab_integration_test PRIVATE gyrolab::io GTest::gtest_main)
 gtest_discover_tests(gyrolab_integration_test DISCOVERY_TIMEOUT 60)

@@ -1,5 +1,6 @@
 // gyrolab drift --input FILE [--input FILE2 …] --data KIND --units U [--rate-hz F]
-//               [--latitude DEG --ia DIR] [--window S] [--json] [--out DIR]
+//               [--latitude DEG --ia DIR] [--window S] [--signature-cycle S
+//               [--slew-period S] [--anisoelastic-limit X]] [--json] [--out DIR]
 // The handbook's drift description (pp. 29-32, eq 63-65) of one or more drift runs.
 #include <cmath>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "gyrolab/earth/earth_rate.h"
 #include "gyrolab/io/json_output.h"
 #include "gyrolab/reduction/drift/autocorrelation.h"
+#include "gyrolab/reduction/drift/drift_signature.h"
 #include "gyrolab/reduction/drift/drift_statistics.h"
 #include "output.h"
 #include "series_options.h"
@@ -29,6 +31,7 @@ struct DriftCli {
   std::string ia;
   double short_term_s = units::hour.si(), long_term_s = 8 * units::hour.si();  // p. 29
   std::vector<double> rss;
+  reduction::drift::SignatureOptions signature;  // cycle_s = 0 (below): no diagnosis
   std::string out;
   bool json = false;
 };
@@ -139,10 +142,36 @@ int RunDrift(const DriftCli& o) {
     } catch (const ReductionError& e) {
       notes.push_back(path + ": autocorrelation time not resolved: " + e.what());
     }
-    runs.push_back({{"input", path},
-                    {"samples", s.samples},
-                    {"duration_s", s.duration_s},
-                    {"windows", windows}});
+    nlohmann::json run = {{"input", path},
+                          {"samples", s.samples},
+                          {"duration_s", s.duration_s},
+                          {"windows", windows}};
+    if (o.signature.cycle_s > 0) {
+      // Fault signatures of fig 22-28, in the output unit.
+      d::SignatureOptions so = o.signature;
+      std::vector<double> rate_out(in.rate.size());
+      for (std::size_t i = 0; i < rate_out.size(); ++i) rate_out[i] = in.rate[i] / u;
+      const d::SignatureResult sig = d::DiagnoseDriftSignature(rate_out, in.tau0_s, so);
+      Figure a2 = F("second_harmonic" + suffix, sig.second_harmonic, unit_name,
+                    "second-harmonic amplitude over the cycle (anisoelasticity)");
+      a2.uncertainty = sig.second_harmonic_se;
+      figures.push_back(a2);
+      nlohmann::json findings = nlohmann::json::array();
+      for (const auto& f : sig.findings) {
+        findings.push_back({{"fault", f.fault},
+                            {"evidence", f.evidence},
+                            {"time_s", f.time_s},
+                            {"magnitude", f.magnitude},
+                            {"significance", f.significance}});
+        notes.push_back(fmt::format("{}: {} at {:.0f} s: {}", path, f.fault, f.time_s, f.evidence));
+      }
+      if (sig.findings.empty()) {
+        notes.push_back(path + ": the drift follows the normal curve: no fault signature");
+      }
+      run["signature"] = {
+          {"noise_sigma", sig.noise_sigma}, {"unit", unit_name}, {"findings", findings}};
+    }
+    runs.push_back(run);
   }
   if (run_means.size() > 1) {
     const d::DayToDay dd = d::DescribeDayToDay(run_means);
@@ -178,9 +207,35 @@ Action AddDriftCommand(CLI::App& app) {
   cmd->add_option("--long-term", o->long_term_s, "long-term window, s (handbook: 8 h)");
   cmd->add_option("--rss", o->rss, "σ of independent error sources to combine (eq 64)")
       ->delimiter(',');
+  o->signature.cycle_s = 0.0;
+  cmd->add_option("--signature-cycle", o->signature.cycle_s,
+                  "diagnose fault signatures (fig 22-28) over cycles of this period, s")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--slew-period", o->signature.slew_period_s,
+                  "period of the slewing signals, s (flotation-temperature check)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--signature-window", o->signature.window_s,
+                  "local window of the diagnosis, s (default 60)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--anisoelastic-limit", o->signature.anisoelastic_limit,
+                  "second-harmonic amplitude that counts as a fault, output unit")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", o->out, "directory for result.json");
   cmd->add_flag("--json", o->json, "print one JSON document on stdout");
-  return [o]() { return RunDrift(*o); };
+  return [o]() {
+    if (o->signature.cycle_s == 0.0 &&
+        (o->signature.slew_period_s > 0 || o->signature.anisoelastic_limit > 0)) {
+      throw InputError("--slew-period and --anisoelastic-limit need --signature-cycle S");
+    }
+    if (o->signature.cycle_s > 0) {
+      try {
+        o->signature.Validate();
+      } catch (const ParameterError& e) {
+        throw InputError(std::string("drift signature options: ") + e.what());
+      }
+    }
+    return RunDrift(*o);
+  };
 }
 
 }  // namespace gyrolab::cli

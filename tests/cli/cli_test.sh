@@ -333,5 +333,31 @@ expect_fail record_gaps "gap.*--record-segment N" -- "$gyrolab" allan --input "$
 expect_fail record_options_need_format "add --format record" -- "$gyrolab" allan --input "$record" --channel torquer_current --data rate --units deg/h --out "$work/out"
 expect_fail record_with_column "not --column" -- "$gyrolab" allan --input "$record" --format record --column current_mA --data rate --units deg/h --out "$work/out"
 
+# --- drift-signature diagnosis (fig 22-28) -------------------------------------------------------
+# Three one-hour cycles at 1 Hz: the normal curve, white noise, and a mass shift once per cycle.
+python3 - "$work/shift.csv" "$work/short.csv" <<'PY'
+import math, random, sys
+random.seed(4)
+rows = []
+for i in range(3 * 3600):
+    theta = 2 * math.pi * i / 3600.0
+    phase = math.degrees(theta) % 360
+    step = 0.005 if 100 <= phase < 280 else -0.005
+    rows.append(0.05 + 0.1 * math.sin(theta) + step + random.gauss(0, 0.002))
+with open(sys.argv[1], "w") as f:
+    f.write("rate_deg_per_h\n" + "\n".join(f"{r:.7f}" for r in rows) + "\n")
+with open(sys.argv[2], "w") as f:
+    f.write("rate_deg_per_h\n" + "\n".join(f"{r:.7f}" for r in rows[:5000]) + "\n")
+PY
+expect_ok drift_signature -- "$gyrolab" drift --input "$work/shift.csv" --data rate --units deg/h --rate-hz 1 --signature-cycle 3600 --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+faults = [f["fault"] for f in doc["runs"][0]["signature"]["findings"]]
+assert faults == ["mass-shift"], faults
+PY
+expect_fail signature_short_record "two whole cycles" -- "$gyrolab" drift --input "$work/short.csv" --data rate --units deg/h --rate-hz 1 --signature-cycle 3600 --out "$work/out"
+expect_fail signature_needs_cycle "need --signature-cycle" -- "$gyrolab" drift --input "$work/shift.csv" --data rate --units deg/h --rate-hz 1 --slew-period 600 --out "$work/out"
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -117,7 +117,10 @@ void DriftFaultsBlock::DiscreteUpdate(const sim::BlockContext& c, std::span<doub
     const double before = WrapPi(x[kPreviousAngle] - f_.gas_bubble.trigger_angle_rad);
     const double after = WrapPi(angle - f_.gas_bubble.trigger_angle_rad);
     const bool busy = !std::isnan(bubble) && t - bubble < f_.gas_bubble.period_s;
-    if (before < 0 && after >= 0 && after - before < std::numbers::pi && !busy) bubble = t;
+    // Passing the angle in either sense (the bubble rises whichever way the case turns).
+    const bool crossed =
+        (before < 0) != (after < 0) && std::fabs(after - before) < std::numbers::pi;
+    if (crossed && !busy) bubble = t;
   }
   xd_next[kBubbleStart] = bubble;
   xd_next[kPreviousAngle] = angle;

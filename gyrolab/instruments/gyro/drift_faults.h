@@ -10,7 +10,7 @@
 //  gas bubble        "a single cyclic variation whose period is much shorter than one hour",
 //                    when the rising bubble passes the stops: one sine cycle A sin(2π t'/P)
 //                    each time the specific force in the case's IA–SA plane turns through
-//                    `trigger_angle_rad` (angle atan2(f_s, f_i)) in the positive sense.
+//                    `trigger_angle_rad` (angle atan2(f_s, f_i)), in either sense.
 //  mass shift        "an abrupt change in drift rate ... once per cycle": a loose part that
 //                    slides to the end gravity pulls it to when the specific force along SA
 //                    changes sign (hysteresis ±`threshold` of g), drift ±step/2.

@@ -7,6 +7,7 @@
 #include "gyrolab/io/scenario_sections.h"
 #include "gyrolab/io/six_position_job.h"
 #include "gyrolab/io/six_position_scenario.h"
+#include "gyrolab/io/tumble_job.h"
 
 namespace gyrolab::io {
 namespace {
@@ -36,6 +37,8 @@ JobOutput RunSixPosition(std::string_view text, const std::string& source,
 constexpr ScenarioJob kJobs[] = {
     {"six-position-rate", "six-position rate test of a floated rate-integrating gyro (p. 15)",
      &RunSixPosition},
+    {"tumble", "tumble test: harmonic drift coefficients, polar and equatorial axis",
+     &RunTumbleScenarioText},
 };
 
 std::string KnownProcedures() {

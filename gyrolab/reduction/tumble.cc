@@ -150,7 +150,9 @@ void TumbleOptions::Validate() const {
   Require(!current_channel.empty() && !angle_channel.empty(), "tumble channels",
           "need a current and a table angle channel");
   if (known_mass_unbalance) {
-    Require(known_mass_unbalance->allFinite(), "tumble known_mass_unbalance", "must be finite");
+    Require(known_mass_unbalance->allFinite() && known_mass_unbalance_sigma.allFinite() &&
+                (known_mass_unbalance_sigma.array() >= 0).all(),
+            "tumble known_mass_unbalance", "must be finite, with uncertainties >= 0");
   }
 }
 
@@ -400,10 +402,12 @@ TumbleResult ReduceTumbleTest(const records::TestRecord& record, const TumbleOpt
     // sin λ − U_i cos λ); the mass-unbalance share is removed when it is known.
     const double s = std::sin(lat), co = std::cos(lat);
     double P = c(1) * s - c(2) * co;
-    const double varP = s * s * V(1, 1) + co * co * V(2, 2) - 2 * s * co * V(1, 2);
+    double varP = s * s * V(1, 1) + co * co * V(2, 2) - 2 * s * co * V(1, 2);
     if (options.known_mass_unbalance) {
       const Eigen::Vector2d& U = *options.known_mass_unbalance;  // (U_i, U_s)
       P -= G * (U(1) * s - U(0) * co);
+      const Eigen::Vector2d& uU = options.known_mass_unbalance_sigma;
+      varP += G * G * (s * s * uU(1) * uU(1) + co * co * uU(0) * uU(0));
     } else {
       result.quality_flags.push_back(
           "scale-factor check without known mass unbalance: the mass-unbalance drift along the "

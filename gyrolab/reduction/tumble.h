@@ -64,7 +64,8 @@ struct TumbleOptions {
   // reduced through the same nominal K (a polar run): removed from the equatorial earth-rate
   // harmonic before the scale-factor check.
   std::optional<Eigen::Vector2d> known_mass_unbalance;
-  void Validate() const;  // throws ParameterError
+  Eigen::Vector2d known_mass_unbalance_sigma = Eigen::Vector2d::Zero();  // their 1σ, same units
+  void Validate() const;                                                 // throws ParameterError
 };
 
 struct TumbleHarmonic {

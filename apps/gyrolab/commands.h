@@ -13,6 +13,7 @@ using Action = std::function<int()>;
 
 Action AddRunCommand(CLI::App& app);
 Action AddReduceCommand(CLI::App& app);
+Action AddReduceTumbleCommand(CLI::App& reduce);  // command_reduce_tumble.cc
 Action AddEarthCommand(CLI::App& app);
 Action AddDriftCommand(CLI::App& app);
 Action AddPsdCommand(CLI::App& app);

@@ -211,5 +211,26 @@ grep -q "dropped" "$work/stdout" || { echo "FAIL allan_tau_dropped: no note"; fa
 expect_fail allan_hdf5_missing "no dataset '/nope'" -- "$gyrolab" allan --input "$work/noise.h5" --format hdf5 --column /nope --data rate --units deg/h --rate-hz 100 --out "$work/out"
 expect_fail allan_all_too_big "O\(N²\)" -- "$gyrolab" allan --input "$work/noise.h5" --format hdf5 --column /rate_deg_per_h --data rate --units deg/h --rate-hz 100 --taus all --out "$work/out"
 
+# --- tumble test ------------------------------------------------------------------------------
+expect_ok tumble_run -- "$gyrolab" run "$src/tests/cli/short_tumble.toml" --json --out "$work/tumble"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+for name in ("R", "MU_IA", "MU_SA", "S_IS", "K_check"):
+    assert "truth" in f[name], name
+PY
+tcsv="$work/tumble/record.csv"
+expect_ok tumble_reduce -- "$gyrolab" reduce tumble --input "$tcsv" --scale-factor 0.6 --json
+# Revolution 1 without its last 30 samples; revolution 1 removed; no axis stated.
+awk -F, 'BEGIN{n=0} /^[0-9]/ && $2==1 {n++; if (n>270) next} {print}' "$tcsv" >"$work/tumble_short.csv"
+expect_fail tumble_not_whole "tumble_short.csv.*must cover 360" -- "$gyrolab" reduce tumble --input "$work/tumble_short.csv" --scale-factor 0.6 --out "$work/out"
+awk -F, '!(/^[0-9]/ && $2==1)' "$tcsv" >"$work/tumble_missing.csv"
+expect_fail tumble_missing_rev "revolution \(or step\) 1 is missing" -- "$gyrolab" reduce tumble --input "$work/tumble_missing.csv" --scale-factor 0.6 --out "$work/out"
+sed 's/^# procedure = .*/# procedure = tumble/' "$tcsv" >"$work/tumble_noaxis.csv"
+expect_fail tumble_no_axis "tumble-polar.*--axis" -- "$gyrolab" reduce tumble --input "$work/tumble_noaxis.csv" --scale-factor 0.6 --out "$work/out"
+expect_ok tumble_axis_given -- "$gyrolab" reduce tumble --input "$work/tumble_noaxis.csv" --scale-factor 0.6 --axis equatorial
+expect_fail tumble_no_angle "table_angle" -- "$gyrolab" reduce tumble --input "$example" --latitude 40.88 --scale-factor 0.6 --axis polar --out "$work/out"
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

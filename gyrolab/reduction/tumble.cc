@@ -352,7 +352,11 @@ TumbleResult ReduceTumbleTest(const records::TestRecord& record, const TumbleOpt
     const double amplitude = std::hypot(combined.c(1), combined.c(2));
     const double phase_sigma =
         std::sqrt((fp.cov(1, 1) + fp.cov(2, 2) + fn.cov(1, 1) + fn.cov(2, 2)) / 2.0) / amplitude;
-    result.lag_time = {Wrap(phase_p - phase_n) / (2.0 * rate), phase_sigma / (2.0 * rate)};
+    // Reported only when the first harmonic's phase is known to better than 0.1 rad (the
+    // equatorial earth rate; not a polar run's small mass-unbalance harmonic).
+    if (phase_sigma < 0.1) {
+      result.lag_time = {Wrap(phase_p - phase_n) / (2.0 * rate), phase_sigma / (2.0 * rate)};
+    }
   } else {
     combined = Average(all);
     if (!result.stepped) {

@@ -90,7 +90,7 @@ struct TumbleResult {
   Estimate anisoelastic_is;               // S_IS (eq 46 S), rad/s per (m/s²)²
   Estimate anisoelastic_ii_minus_ss;      // S_II − S_SS, rad/s per (m/s²)²
   Estimate scale_factor_check;            // K_check, rad/s per A (equatorial; NaN polar)
-  Estimate lag_time;                      // capture-loop lag from CW vs CCW phase, s (NaN if n/a)
+  Estimate lag_time;                      // loop lag (CW/CCW phase), s; NaN: one way/σφ > 0.1
   std::vector<std::string> quality_flags;
 
   // R, MU_IA, MU_SA, S_IS, S_II_SS (°/h, °/h/g, °/h/g²), K_check (°/h/mA, equatorial),

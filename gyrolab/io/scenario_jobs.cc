@@ -8,6 +8,7 @@
 #include "gyrolab/io/scenario_sections.h"
 #include "gyrolab/io/six_position_job.h"
 #include "gyrolab/io/six_position_scenario.h"
+#include "gyrolab/io/tumble_job.h"
 
 namespace gyrolab::io {
 namespace {
@@ -39,6 +40,8 @@ constexpr ScenarioJob kJobs[] = {
      &RunSixPosition},
     {"gyro-population", "a lot of gyros through rate tests and drift runs: fig 17's table",
      &RunPopulationJob},
+    {"tumble", "tumble test: harmonic drift coefficients, polar and equatorial axis",
+     &RunTumbleScenarioText},
 };
 
 std::string KnownProcedures() {

@@ -4,6 +4,7 @@
 // library errors (ConfigError, InputError, ParameterError, ReductionError) are caught in
 // main() and become one message on stderr with exit code 2.
 #include <functional>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -13,6 +14,8 @@ using Action = std::function<int()>;
 
 Action AddRunCommand(CLI::App& app);
 Action AddReduceCommand(CLI::App& app);
+// `reduce rate-table` on the reduce subcommand; the action returns nullopt when not chosen.
+std::function<std::optional<int>()> AddReduceRateTableCommand(CLI::App& reduce);
 Action AddEarthCommand(CLI::App& app);
 Action AddDriftCommand(CLI::App& app);
 Action AddPsdCommand(CLI::App& app);

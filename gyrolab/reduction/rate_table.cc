@@ -241,11 +241,13 @@ std::optional<double> StepSeries(const records::TestRecord& record,
   double ss = 0.0;
   int nd = 0;
   for (std::size_t k = 0; k < series.size(); k += 2) {
-    if (std::fabs(series[k].table_rate - baseline) > 0.1 * smallest_step) {
+    // Half the smallest step, plus 0.1 % of the baseline for the table's rate ripple.
+    if (std::fabs(series[k].table_rate - baseline) >
+        0.5 * smallest_step + 1e-3 * std::fabs(baseline)) {
       throw InputError(fmt::format(
           "{}: {} series position {}: baseline table rate {:.6g} deg/h differs from the "
-          "first baseline {:.6g} deg/h by more than 10 % of the smallest step; return to the "
-          "same baseline rate between steps",
+          "first baseline {:.6g} deg/h by more than half the smallest step (+ 0.1 % of the "
+          "baseline); return to the same baseline rate between steps",
           Where(record), what, series[k].position, DegPerH(series[k].table_rate),
           DegPerH(baseline)));
     }

@@ -134,6 +134,38 @@ printf '[site]\nlatitude_deg = 120\n' >"$work/site.toml"
 expect_fail scenario_latitude "site.toml:.*latitude" -- "$gyrolab" run "$work/site.toml" --out "$work/out"
 expect_fail unknown_command "run|reduce|earth|subcommand|Extra|extra" -- "$gyrolab" frobnicate
 
+# --- rate-table tests ---------------------------------------------------------------------------
+rt_example="$src/examples/data/rate_table_record.csv"
+expect_ok rate_table_reduce -- "$gyrolab" reduce rate-table --input "$rt_example" --latitude 40.88 --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+assert doc["command"] == "reduce rate-table", doc["command"]
+assert abs(f["K"]["value"] - 0.6) < 0.001 and f["K"]["unit"] == "deg/h/mA", f["K"]
+assert abs(f["input_limit_CCW"]["value"] - 230) < 1e-9, f["input_limit_CCW"]
+assert abs(f["input_limit_CW"]["value"] - 250) < 1e-9, f["input_limit_CW"]
+assert len(doc["details"]["ladder"]) == 21
+PY
+expect_ok rate_table_run -- "$gyrolab" run "$src/tests/cli/short_rate_table.toml" --json --out "$work/rtrun"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+assert abs(f["K"]["value"] - f["K"]["truth"]) < 3 * f["K"]["uncertainty"] + 1e-6, f["K"]
+PY
+expect_ok rate_table_reduce_simulated -- "$gyrolab" reduce rate-table --input "$work/rtrun/record.csv" --latitude 40.88
+awk -F, 'BEGIN{OFS=","} /^[0-9]/ && $2 == 1006 {$5 = 400} {print}' "$rt_example" >"$work/rt_beyond.csv"
+expect_fail rate_table_beyond_capture "rt_beyond.csv.*position 1006.*outside the gyro's capture range" -- "$gyrolab" reduce rate-table --input "$work/rt_beyond.csv" --latitude 40.88 --out "$work/out"
+sed 's/readout_table_rate_deg_per_h/table_rate/' "$rt_example" >"$work/rt_norate.csv"
+expect_fail rate_table_no_rate_channel "table_rate_rad_per_s" -- "$gyrolab" reduce rate-table --input "$work/rt_norate.csv" --latitude 40.88 --out "$work/out"
+awk -F, 'BEGIN{OFS=","} /^[0-9]/ && $2 == 2002 {$2 = 7} {print}' "$rt_example" >"$work/rt_code.csv"
+expect_fail rate_table_bad_position "rt_code.csv.*position 7.*1000·series" -- "$gyrolab" reduce rate-table --input "$work/rt_code.csv" --latitude 40.88 --out "$work/out"
+awk -F, 'BEGIN{OFS=","} !(/^[0-9]/ && $2 == 2017) {print}' "$rt_example" >"$work/rt_series.csv"
+expect_fail rate_table_step_series "rt_series.csv.*threshold series has 16 segments" -- "$gyrolab" reduce rate-table --input "$work/rt_series.csv" --latitude 40.88 --out "$work/out"
+sed 's/ladder_deg_per_h = \[50, 100, 200\]/ladder_deg_per_h = [50, 100, 300]/' "$src/tests/cli/short_rate_table.toml" >"$work/rt_range.toml"
+expect_fail rate_table_scenario_range "rt_range.toml:[0-9]+:[0-9]+: procedure.ladder_deg_per_h: .*capture range" -- "$gyrolab" run "$work/rt_range.toml" --out "$work/out"
+
 # --- drift analysis commands ------------------------------------------------------------------
 python3 - "$work/drift.csv" <<'PY'
 import math, random, sys

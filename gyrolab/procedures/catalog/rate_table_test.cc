@@ -30,6 +30,8 @@ void RateTableTestOptions::Validate() const {
   RequirePositive(input_limit_rates, "rate-table test input-limit rates", true);
   Require(std::isfinite(resolution_baseline), "rate-table test resolution baseline",
           "must be finite");
+  Require(limit_recovery_s > 0 && std::isfinite(limit_recovery_s),
+          "rate-table test input-limit recovery time", "must be > 0 s");
   Require(settle_s > 0 && std::isfinite(settle_s), "rate-table test settle time", "must be > 0 s");
   Require(record_s > 0 && std::isfinite(record_s), "rate-table test record time", "must be > 0 s");
   Require(sample_rate_hz > 0 && std::isfinite(sample_rate_hz), "rate-table test sample rate",
@@ -89,8 +91,11 @@ Procedure RateTableTest(const RateTableTestOptions& options) {
   // 4: input limit, last (the loop may lose capture).
   if (!options.input_limit_rates.empty()) {
     int i = 0;
-    for (int sign : {+1, -1})
+    for (int sign : {+1, -1}) {
+      p.steps.push_back({"input limit: table at rest", 0, Command{options.rate_input, {0.0}}});
+      p.steps.push_back({"input limit: recovery", 0, Dwell{options.limit_recovery_s}});
       for (double l : options.input_limit_rates) step(4, i, sign * l, "input limit");
+    }
   }
   p.Validate();
   return p;

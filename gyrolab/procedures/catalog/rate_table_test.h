@@ -7,7 +7,10 @@
 //                 increasing and decreasing rates)
 //   2 threshold   0, +δ₁, 0, −δ₁, 0, +δ₂, 0, … (steps about zero rate)
 //   3 resolution  Ω_b, Ω_b + δ₁, Ω_b, Ω_b − δ₁, Ω_b, … (steps about a base rate)
-//   4 input limit +L₁, +L₂, … then −L₁, −L₂, … (past the capture range, last)
+//   4 input limit +L₁, +L₂, … then −L₁, −L₂, … (past the capture range, last), with the
+//                 table at rest for `limit_recovery_s` before each sign: a gyro that lost
+//                 capture recovers only as its float integrates back off the stop
+//                 (θ̇ = (H/B)(ω − K i_max), about 1.5 °/s for 450 °/h of excess)
 #include <string>
 #include <vector>
 
@@ -23,6 +26,7 @@ struct RateTableTestOptions {
   double resolution_baseline = 0.0;       // Ω_b, rad/s
   std::vector<double> resolution_steps;   // δ, rad/s (> 0); empty: no resolution series
   std::vector<double> input_limit_rates;  // L, rad/s (> 0, increasing); empty: none
+  double limit_recovery_s = 5.0;          // at rest before each sign of the input-limit series
   double settle_s = 1.0;
   double record_s = 10.0;
   double sample_rate_hz = 10.0;

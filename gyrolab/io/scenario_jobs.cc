@@ -5,6 +5,7 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/io/population_job.h"
+#include "gyrolab/io/rate_table_job.h"
 #include "gyrolab/io/scenario_sections.h"
 #include "gyrolab/io/six_position_job.h"
 #include "gyrolab/io/six_position_scenario.h"
@@ -42,6 +43,8 @@ constexpr ScenarioJob kJobs[] = {
      &RunPopulationJob},
     {"tumble", "tumble test: harmonic drift coefficients, polar and equatorial axis",
      &RunTumbleScenarioText},
+    {"rate-table", "rate-table tests: scale factor, non-linearity, asymmetry, threshold, limits",
+     &RunRateTableScenario},
 };
 
 std::string KnownProcedures() {

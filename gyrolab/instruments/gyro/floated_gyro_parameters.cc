@@ -61,6 +61,7 @@ void FloatedGyroParameters::Validate() const {
   RequireFinite(markov_sigma, g + ".markov_sigma", "rad/s", true, true);
   RequireFinite(markov_correlation_time, g + ".markov_correlation_time", "s", true, false);
   RequireFinite(noise_period_s, g + ".noise_period", "s", true, false);
+  RequireFinite(turn_on_bias_sigma, g + ".turn_on_bias_sigma", "rad/s", true, true);
   RequireFinite(pickoff_gradient, g + ".pickoff_gradient K_p", "V/rad", true, false);
   RequireFinite(pickoff_null_offset, g + ".pickoff_null_offset", "V", false, true);
   RequireFinite(amplifier_gain, g + ".amplifier_gain A", "A/V", true, false);

@@ -47,6 +47,9 @@ struct FloatedGyroParameters {
   double markov_sigma = 0.0;
   double markov_correlation_time = 1.0;
   double noise_period_s = 1e-3;
+  // Turn-on to turn-on (day-to-day) bias: a constant drawn once per turn-on (each cold
+  // restart), σ rad/s; 0 keeps the bias fixed. Applied by ModelEquationSampler (drift runs).
+  double turn_on_bias_sigma = 0.0;
 
   // Capture electronics (rate mode, eq 43-45).
   double pickoff_gradient = 0.0;            // K_p, V/rad

@@ -19,13 +19,18 @@ ModelEquationSampler::ModelEquationSampler(const FloatedGyroParameters& paramete
   white_sigma_ = p_.angle_random_walk / std::sqrt(sample_period_s);
   phi_ = std::exp(-sample_period_s / p_.markov_correlation_time);
   drive_sigma_ = p_.markov_sigma * std::sqrt(1.0 - phi_ * phi_);
+  if (p_.turn_on_bias_sigma > 0) {
+    RandomStream turn_on(seed, path + "/turn_on_bias");
+    turn_on_bias_ = p_.turn_on_bias_sigma * turn_on.Gaussian();
+  }
 }
 
 void ModelEquationSampler::Sample(std::span<const double> w_ia, std::span<const double> a_i,
                                   std::span<const double> a_s, std::span<double> current) {
   Require(w_ia.size() == a_i.size() && a_i.size() == a_s.size() && a_s.size() == current.size(),
           "ModelEquationSampler::Sample", "all spans must have the same length");
-  const double r = p_.fixed_drift, ui = p_.mass_unbalance_ia, us = -p_.mass_unbalance_sa;
+  const double r = p_.fixed_drift + turn_on_bias_, ui = p_.mass_unbalance_ia,
+               us = -p_.mass_unbalance_sa;
   const double s = p_.anisoelastic;
   const bool white = white_sigma_ > 0, markov = p_.markov_sigma > 0;
   for (std::size_t k = 0; k < current.size(); ++k) {

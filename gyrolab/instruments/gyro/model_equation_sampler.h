@@ -9,6 +9,9 @@
 //        m_k = φ m_{k−1} + σ√(1−φ²) v_k, φ = e^{−Δt/T_c}, started stationary
 // The torquer is taken as linear (k3 = 0; CaptureCurrent handles k3 for single values).
 // Sample values, not interval means, of m: exact when Δt ≪ T_c. Samples continue across calls.
+// A sampler is one turn-on of the gyro: when turn_on_bias_sigma > 0 it draws a constant bias
+// b ~ N(0, σ) once (stream "<path>/turn_on_bias") and adds it to every sample; a cold restart
+// is a new sampler with another path or seed.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -29,12 +32,15 @@ class ModelEquationSampler {
 
   // The random drift (rad/s) added to the last sample drawn: truth for tests.
   double last_random_drift() const { return last_random_drift_; }
+  // The turn-on bias of this run (rad/s, included in every sample; not in last_random_drift).
+  double turn_on_bias() const { return turn_on_bias_; }
 
  private:
   FloatedGyroParameters p_;
   double gain_, white_sigma_, phi_, drive_sigma_, markov_ = 0.0;
   bool started_ = false;
   double last_random_drift_ = 0.0;
+  double turn_on_bias_ = 0.0;
   RandomStream white_, markov_stream_;
 };
 

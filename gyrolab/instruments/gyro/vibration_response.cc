@@ -130,4 +130,13 @@ ConingResponse SimulateConingFloat(const FloatedGyroParameters& p, const GyroErr
   return r;
 }
 
+double ConingRectifiedRate(const FloatedGyroParameters& p, std::complex<double> w_x,
+                           std::complex<double> w_y, double omega) {
+  const std::complex<double> theta =
+      p.AngularMomentum() * w_x /
+      std::complex<double>(p.float_spring + p.ElectricalSpring() - p.float_inertia * omega * omega,
+                           omega * p.float_damping);
+  return -0.5 * (theta * std::conj(w_y)).real();
+}
+
 }  // namespace gyrolab::instruments

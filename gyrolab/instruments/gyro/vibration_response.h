@@ -16,6 +16,7 @@
 //    with the capture loop as its DC electrical spring K_e = A K_p K_T (compensation network
 //    left out; rung 3 in captured_gyro has it) and indicated rate ω_ind = K_e θ / H (the
 //    torquer current times K). M_err: FloatErrorTorque (friction, taut wire, flex leads, pickoff).
+#include <complex>
 #include <functional>
 
 #include <Eigen/Core>
@@ -52,5 +53,11 @@ struct ConingResponse {
 ConingResponse SimulateConingFloat(const FloatedGyroParameters& p, const GyroErrorMechanisms& m,
                                    const CaseVector& w_ib_c, const CaseVector& w_ib_c_dot,
                                    const PeriodicRun& run);
+
+// The linear closed form of the same float, for the check of the simulation: with
+// ω_ia = Re(W_x e^{jΩt}), ω_sa = Re(W_y e^{jΩt}), ω_oa = 0 and no error torques,
+//   θ̂ = H W_x / (K + K_e − JΩ² + jΩB),   ⟨ω_ind⟩ = −⟨θ ω_sa⟩ = −½ Re(θ̂ W_y*)   (eq 77)
+double ConingRectifiedRate(const FloatedGyroParameters& p, std::complex<double> w_x,
+                           std::complex<double> w_y, double omega);
 
 }  // namespace gyrolab::instruments

@@ -127,6 +127,10 @@ TEST(Rectification, ConingFloatSimulationGivesEq77) {
       // The gyro indicates −⟨θ ω_sa⟩; neglected: ⟨ω_ia θ²⟩/2, third order in θ ≈ 1e-4 rad.
       EXPECT_NEAR(r.mean_indicated_rate, -eq77, 1e-3 * scale) << f_hz << " Hz " << psi_deg;
       EXPECT_NEAR(r.cross_rate_peak, c.phi_y * c.omega, 1e-9 * c.phi_y * c.omega);
+      // And the linear closed form of the float's response (first order in θ).
+      const double closed = ConingRectifiedRate(p, {c.phi_x * c.omega, 0.0},
+                                                std::polar(c.phi_y * c.omega, c.psi), c.omega);
+      EXPECT_NEAR(r.mean_indicated_rate, closed, 2e-3 * scale) << f_hz << " Hz " << psi_deg;
     }
   }
 }

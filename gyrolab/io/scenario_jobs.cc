@@ -4,9 +4,11 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/io/drift_run_job.h"
 #include "gyrolab/io/scenario_sections.h"
 #include "gyrolab/io/six_position_job.h"
 #include "gyrolab/io/six_position_scenario.h"
+#include "gyrolab/io/vibration_job.h"
 
 namespace gyrolab::io {
 namespace {
@@ -36,6 +38,10 @@ JobOutput RunSixPosition(std::string_view text, const std::string& source,
 constexpr ScenarioJob kJobs[] = {
     {"six-position-rate", "six-position rate test of a floated rate-integrating gyro (p. 15)",
      &RunSixPosition},
+    {"drift-run", "drift runs with cold restarts: handbook statistics and Allan noise terms",
+     &RunDriftRunScenario},
+    {"vibration", "anisoelastic and rectified drift on a shaker (pp. 33-35)",
+     &RunVibrationScenario},
 };
 
 std::string KnownProcedures() {

@@ -137,6 +137,7 @@ void ReadGyro(TomlTableReader t, instruments::FloatedGyroParameters& g) {
   ReadSi(t, "markov_sigma_deg_per_h", u::deg_per_h, g.markov_sigma, Rule::kNonNegative);
   ReadSi(t, "markov_correlation_time_s", u::s, g.markov_correlation_time, Rule::kPositive);
   ReadSi(t, "noise_period_ms", u::ms, g.noise_period_s, Rule::kPositive);
+  ReadSi(t, "turn_on_bias_sigma_deg_per_h", u::deg_per_h, g.turn_on_bias_sigma, Rule::kNonNegative);
   // Capture electronics.
   ReadSi(t, "pickoff_gradient_V_per_rad", u::V_per_rad, g.pickoff_gradient, Rule::kPositive);
   ReadSi(t, "pickoff_null_offset_mV", u::mV, g.pickoff_null_offset);

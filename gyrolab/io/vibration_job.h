@@ -1,0 +1,25 @@
+#pragma once
+// The vibration job: the anisoelastic rotor under the shaker's static load, sine and random
+// vibration (SimulateAnisoelasticTorque), and the coning float under its angular vibration
+// (SimulateConingFloat); figures in °/h with the closed forms as truth:
+//   static_anisoelastic_drift      eq 73 / H
+//   sine_anisoelastic_drift        steady-state eq 74 (with damping) / H
+//   random_anisoelastic_drift      Σ_k eq 74 over the PSD's components / H
+//   rectified_drift                linear closed form −½ Re(θ̂ W_y*) (ConingRectifiedRate)
+//   rectified_drift_eq77           eq 77 from the simulated Θ_peak and phase
+//   anisoelastic_coefficient       S = m²(1/K_s − 1/K_i)/H, °/h/g² (derived, no truth)
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "gyrolab/io/scenario_jobs.h"
+#include "gyrolab/io/vibration_scenario.h"
+
+namespace gyrolab::io {
+
+Figures RunVibrationJob(const VibrationScenario& scenario);
+
+JobOutput RunVibrationScenario(std::string_view text, const std::string& source,
+                               std::optional<std::uint64_t> seed);
+
+}  // namespace gyrolab::io

@@ -13,6 +13,7 @@ using Action = std::function<int()>;
 
 Action AddRunCommand(CLI::App& app);
 Action AddReduceCommand(CLI::App& app);
+Action AddReduceDriftRunCommand(CLI::App& reduce);  // gyrolab reduce drift-run
 Action AddEarthCommand(CLI::App& app);
 Action AddDriftCommand(CLI::App& app);
 Action AddPsdCommand(CLI::App& app);

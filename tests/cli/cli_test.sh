@@ -211,5 +211,46 @@ grep -q "dropped" "$work/stdout" || { echo "FAIL allan_tau_dropped: no note"; fa
 expect_fail allan_hdf5_missing "no dataset '/nope'" -- "$gyrolab" allan --input "$work/noise.h5" --format hdf5 --column /nope --data rate --units deg/h --rate-hz 100 --out "$work/out"
 expect_fail allan_all_too_big "O\(N²\)" -- "$gyrolab" allan --input "$work/noise.h5" --format hdf5 --column /rate_deg_per_h --data rate --units deg/h --rate-hz 100 --taus all --out "$work/out"
 
+# --- drift runs and vibration (docs/drift-runs.md, docs/error-mechanisms.md) -------------------
+printf '[scenario]\nprocedure = "drift-run"\nseed = 2\n[drift_run]\nruns = 2\nrun_h = 0.5\nsample_rate_hz = 10.0\nkeep_record = true\n' >"$work/drift_run.toml"
+expect_ok drift_run_json -- "$gyrolab" run "$work/drift_run.toml" --json --out "$work/drun"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+for name in ("drift_mean", "drift_sigma", "day_to_day_sigma", "angle_random_walk"):
+    assert "truth" in f[name], name
+m = f["drift_mean"]
+assert abs(m["value"] - m["truth"]) < 4 * m["uncertainty"], m
+PY
+expect_ok reduce_drift_run -- "$gyrolab" reduce drift-run --input "$work/drun/record.csv" --latitude 40.88 --scale-factor 0.6 --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+assert doc["command"] == "reduce drift-run"
+assert {x["name"] for x in doc["figures"]} >= {"drift_mean", "drift_sigma", "day_to_day_sigma"}
+PY
+python3 - "$work/drun/record.csv" "$work/drift_gap.csv" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().splitlines(keepends=True)
+data = [i for i, l in enumerate(lines) if l[:1].isdigit()]
+del lines[data[100]]
+open(sys.argv[2], "w").writelines(lines)
+PY
+expect_fail drift_run_gap "drift_gap.csv.*unequal sample spacing" -- "$gyrolab" reduce drift-run --input "$work/drift_gap.csv" --latitude 40.88 --scale-factor 0.6 --out "$work/out"
+printf '[scenario]\nprocedure = "drift-run"\n[drift_run]\nia = "up"\noa = "up"\n' >"$work/drift_axes.toml"
+expect_fail drift_run_axes "drift_axes.toml:5:.*perpendicular" -- "$gyrolab" run "$work/drift_axes.toml" --out "$work/out"
+expect_ok vibration_json -- "$gyrolab" run "$src/scenarios/vibration.toml" --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+for name in ("static_anisoelastic_drift", "sine_anisoelastic_drift", "random_anisoelastic_drift",
+             "rectified_drift", "rectified_drift_eq77"):
+    assert abs(f[name]["value"] - f[name]["truth"]) <= 3e-3 * abs(f[name]["truth"]), f[name]
+PY
+printf '[scenario]\nprocedure = "vibration"\n[vibration]\npsd = "20:0.04"\n' >"$work/psd.toml"
+expect_fail vibration_psd "psd.toml:4:.*two points" -- "$gyrolab" run "$work/psd.toml" --out "$work/out"
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -138,6 +138,15 @@ void ReadGyro(TomlTableReader t, instruments::FloatedGyroParameters& g) {
   ReadSi(t, "markov_correlation_time_s", u::s, g.markov_correlation_time, Rule::kPositive);
   ReadSi(t, "noise_period_ms", u::ms, g.noise_period_s, Rule::kPositive);
   ReadSi(t, "turn_on_bias_sigma_deg_per_h", u::deg_per_h, g.turn_on_bias_sigma, Rule::kNonNegative);
+  // Precession-axis error torques (docs/error-mechanisms.md), rungs 2 and 3.
+  ReadSi(t, "friction_torque_dyne_cm", u::dyne_cm, g.mechanisms.friction_torque,
+         Rule::kNonNegative);
+  ReadSi(t, "taut_wire_bias_dyne_cm", u::dyne_cm, g.mechanisms.taut_wire_bias);
+  ReadSi(t, "flex_lead_spring_dyne_cm_per_rad", u::dyne_cm_per_rad, g.mechanisms.flex_lead_spring,
+         Rule::kNonNegative);
+  ReadSi(t, "pickoff_reaction_spring_dyne_cm_per_rad", u::dyne_cm_per_rad,
+         g.mechanisms.pickoff_reaction_spring, Rule::kNonNegative);
+  ReadSi(t, "pickoff_reaction_offset_mrad", u::mrad, g.mechanisms.pickoff_null_offset);
   // Capture electronics.
   ReadSi(t, "pickoff_gradient_V_per_rad", u::V_per_rad, g.pickoff_gradient, Rule::kPositive);
   ReadSi(t, "pickoff_null_offset_mV", u::mV, g.pickoff_null_offset);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "gyrolab/instruments/gyro/error_mechanisms.h"
 #include "gyrolab/instruments/gyro/model_equation.h"
 
 namespace gyrolab::instruments {
@@ -37,7 +38,7 @@ void FloatDynamics::CalcDerivatives(const sim::BlockContext& c, std::span<double
   // Gyroscopic input torque H(ω_ia + ω_d + ω_r).
   const double sensed = w[0] + SystematicDrift(p_, f[0], f[2]) + c.scalar_input(kRandomInput);
   double torque = h_ * sensed + c.scalar_input(kTorqueInput) - p_.float_damping * theta_dot -
-                  p_.float_spring * theta;
+                  p_.float_spring * theta + FloatErrorTorque(p_.mechanisms, theta, theta_dot);
   // Spring stop contact beyond ±stop_angle.
   const double excess = std::fabs(theta) - p_.stop_angle;
   if (excess > 0.0) {

@@ -2,7 +2,7 @@
 // Rung 2: float dynamics about the output axis of a single-degree-of-freedom gyro
 // (handbook eq 34-41):
 //
-//   J θ̈ + B θ̇ + K θ = H (ω_ia + ω_d + ω_r) + M_tg + M_stop
+//   J θ̈ + B θ̇ + K θ = H (ω_ia + ω_d + ω_r) + M_tg + M_err + M_stop
 //
 //   θ      float angle about OA relative to the case, rad          (state x0)
 //   θ̇      float rate, rad/s                                       (state x1)
@@ -12,6 +12,8 @@
 //   ω_d    systematic drift of eq 46 from input f_ib_c (3: IA, OA, SA components)
 //   ω_r    random drift rate, input random_drift (rad/s)
 //   M_tg   torque generator (torquer) torque about OA, input torque (N·m)
+//   M_err  error torques of p.mechanisms (friction, taut wire, flex leads, pickoff reaction;
+//          FloatErrorTorque, docs/error-mechanisms.md), zero by default
 //   M_stop spring stops at ±stop_angle: a stiff contact K_s(|θ|−θ_s), K_s = J(2π·200 Hz)²,
 //          critically damped, acting only beyond the stop.
 // Outputs: theta (rad). No input feeds through.

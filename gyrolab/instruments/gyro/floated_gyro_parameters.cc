@@ -73,6 +73,7 @@ void FloatedGyroParameters::Validate() const {
   RequireFinite(torquer_scale_factor, g + ".torquer_scale_factor K_T", "N·m/A", true, false);
   RequireFinite(torquer_cubic_nonlinearity, g + ".torquer_cubic_nonlinearity", "1/A²", false, true);
   RequireFinite(current_limit, g + ".current_limit", "A", true, true);
+  mechanisms.Validate();
 }
 
 FloatedGyroParameters NavigationGradeFloatedGyro() {

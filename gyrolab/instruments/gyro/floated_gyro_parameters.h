@@ -12,6 +12,8 @@
 // docs/models/floated-gyro.md).
 #include <string>
 
+#include "gyrolab/instruments/gyro/error_mechanisms.h"
+
 namespace gyrolab::instruments {
 
 // Synchronous hysteresis spin motor (eq 42): N = (2φ/p)·f·60 rev/min; H = I_wheel·Ω.
@@ -60,6 +62,11 @@ struct FloatedGyroParameters {
   double torquer_scale_factor = 0.0;        // K_T, N·m/A: torque = K_T (i + k3 i³)
   double torquer_cubic_nonlinearity = 0.0;  // k3, 1/A²
   double current_limit = 0.0;               // amplifier saturation, A (0: none)
+
+  // Precession-axis error torques of pp. 32-33 (friction, taut wire, flex leads, pickoff
+  // reaction), applied by the float dynamics of rungs 2 and 3; all zero by default. The
+  // anisoelastic suspension in it is for the vibration simulations (rung 1-3 use S above).
+  GyroErrorMechanisms mechanisms;
 
   double AngularMomentum() const { return motor.AngularMomentum(); }
   // Torquer scale factor as the test engineer states it: K = K_T/H, rad/s per A (°/h/mA).

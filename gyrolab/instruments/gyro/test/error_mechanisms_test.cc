@@ -8,10 +8,13 @@
 
 #include <gtest/gtest.h>
 
+#include "gyrolab/blocks/basic.h"
 #include "gyrolab/core/error.h"
+#include "gyrolab/instruments/gyro/float_dynamics.h"
 #include "gyrolab/instruments/gyro/model_equation.h"
 #include "gyrolab/instruments/gyro/model_equation_sampler.h"
 #include "gyrolab/instruments/gyro/vibration_response.h"
+#include "gyrolab/sim/simulator.h"
 
 namespace gyrolab::instruments {
 namespace {
@@ -180,6 +183,38 @@ TEST(FloatErrorTorque, MechanismsInTheConingFloatShowAsDriftWithoutVibration) {
   const ConingResponse r = SimulateConingFloat(p, m, zero, zero, run);
   EXPECT_NEAR(r.mean_indicated_rate, -m.taut_wire_bias / p.AngularMomentum() * -1.0,
               1e-9 * m.taut_wire_bias / p.AngularMomentum());
+}
+
+TEST(FloatErrorTorque, RungTwoFloatCarriesTheMechanismsOfItsParameters) {
+  // A rate gyro (spring K) with taut-wire bias, flex leads and pickoff reaction settles at
+  // θ = (Hω + M_tw + K_po θ_0)/(K + K_fl + K_po); friction does not move the steady state.
+  FloatedGyroParameters p = QuietGyro();
+  p.fixed_drift = p.mass_unbalance_ia = p.mass_unbalance_sa = p.anisoelastic = 0.0;
+  p.float_spring = 0.5;
+  p.mechanisms.taut_wire_bias = 2e-6;
+  p.mechanisms.flex_lead_spring = 0.01;
+  p.mechanisms.pickoff_reaction_spring = 0.02;
+  p.mechanisms.pickoff_null_offset = 1e-3;
+  p.mechanisms.friction_torque = 1e-7;
+  const double w = 1e-4;
+  sim::DiagramBuilder b("open_loop");
+  b.Add(std::make_shared<FloatDynamics>("float", p));
+  b.Add(std::make_shared<blocks::Constant>("rate", Eigen::Vector3d(w, 0, 0)));
+  b.Add(std::make_shared<blocks::Constant>("force", Eigen::Vector3d::Zero()));
+  b.Add(std::make_shared<blocks::Constant>("torque", Eigen::VectorXd::Zero(1)));
+  b.Add(std::make_shared<blocks::Constant>("noise", Eigen::VectorXd::Zero(1)));
+  b.Connect("rate", "y", "float", "w_ib_c");
+  b.Connect("force", "y", "float", "f_ib_c");
+  b.Connect("torque", "y", "float", "torque");
+  b.Connect("noise", "y", "float", "random_drift");
+  b.ExportOutput("float", "theta", "theta");
+  sim::Simulator sim(b.Build(), {.step_ns = 10'000});
+  sim.AdvanceTo(1'000'000'000);
+  const auto& m = p.mechanisms;
+  const double expected = (p.AngularMomentum() * w + m.taut_wire_bias +
+                           m.pickoff_reaction_spring * m.pickoff_null_offset) /
+                          (p.float_spring + m.flex_lead_spring + m.pickoff_reaction_spring);
+  EXPECT_NEAR(sim.context().continuous_state()[0] / expected, 1.0, 1e-8);
 }
 
 TEST(MassUnbalance, Eq66FromTheModelEquationUnderTiltAndGLoad) {

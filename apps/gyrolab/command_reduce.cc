@@ -90,8 +90,10 @@ Action AddReduceCommand(CLI::App& app) {
   AddCommon(multi_cmd, *multi);
   const Action tumble = AddReduceTumbleCommand(*reduce);
   const auto rate_table = AddReduceRateTableCommand(*reduce);
+  const Action drift_run = AddReduceDriftRunCommand(*reduce);
   return [=]() {
     if (reduce->got_subcommand("tumble")) return tumble();
+    if (reduce->got_subcommand("drift-run")) return drift_run();
     if (const auto code = rate_table()) return *code;
     // A reduction that its data cannot determine is an input problem of that file.
     try {

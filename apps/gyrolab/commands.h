@@ -17,6 +17,7 @@ Action AddReduceCommand(CLI::App& app);
 Action AddReduceTumbleCommand(CLI::App& reduce);  // command_reduce_tumble.cc
 // `reduce rate-table` on the reduce subcommand; the action returns nullopt when not chosen.
 std::function<std::optional<int>()> AddReduceRateTableCommand(CLI::App& reduce);
+Action AddReduceDriftRunCommand(CLI::App& reduce);  // gyrolab reduce drift-run
 Action AddEarthCommand(CLI::App& app);
 Action AddDriftCommand(CLI::App& app);
 Action AddPsdCommand(CLI::App& app);

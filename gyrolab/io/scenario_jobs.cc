@@ -4,12 +4,14 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/io/drift_run_job.h"
 #include "gyrolab/io/population_job.h"
 #include "gyrolab/io/rate_table_job.h"
 #include "gyrolab/io/scenario_sections.h"
 #include "gyrolab/io/six_position_job.h"
 #include "gyrolab/io/six_position_scenario.h"
 #include "gyrolab/io/tumble_job.h"
+#include "gyrolab/io/vibration_job.h"
 
 namespace gyrolab::io {
 namespace {
@@ -45,6 +47,10 @@ constexpr ScenarioJob kJobs[] = {
      &RunTumbleScenarioText},
     {"rate-table", "rate-table tests: scale factor, non-linearity, asymmetry, threshold, limits",
      &RunRateTableScenario},
+    {"drift-run", "drift runs with cold restarts: handbook statistics and Allan noise terms",
+     &RunDriftRunScenario},
+    {"vibration", "anisoelastic and rectified drift on a shaker (pp. 33-35)",
+     &RunVibrationScenario},
 };
 
 std::string KnownProcedures() {

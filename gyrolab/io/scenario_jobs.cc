@@ -4,6 +4,7 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/io/dynamic_test_run.h"
 #include "gyrolab/io/scenario_sections.h"
 #include "gyrolab/io/six_position_job.h"
 #include "gyrolab/io/six_position_scenario.h"
@@ -36,6 +37,8 @@ JobOutput RunSixPosition(std::string_view text, const std::string& source,
 constexpr ScenarioJob kJobs[] = {
     {"six-position-rate", "six-position rate test of a floated rate-integrating gyro (p. 15)",
      &RunSixPosition},
+    {"frequency-response", kFrequencyResponseDescription, &RunFrequencyResponseScenario},
+    {"step-response", kStepResponseDescription, &RunStepResponseScenario},
 };
 
 std::string KnownProcedures() {

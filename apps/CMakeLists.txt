@@ -1,6 +1,6 @@
 add_executable(gyrolab gyrolab/main.cc gyrolab/command_run.cc gyrolab/command_reduce.cc
   gyrolab/command_earth.cc gyrolab/command_drift.cc gyrolab/command_psd.cc gyrolab/command_allan.cc
-  gyrolab/command_simulate_noise.cc
+  gyrolab/command_simulate_noise.cc gyrolab/command_reduce_dynamic.cc
   gyrolab/series_options.cc gyrolab/output.cc)
 target_compile_options(gyrolab PRIVATE ${GYROLAB_WARNINGS})
 target_link_libraries(gyrolab PRIVATE gyrolab::io CLI11::CLI11 fmt::fmt)

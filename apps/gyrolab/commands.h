@@ -18,5 +18,9 @@ Action AddDriftCommand(CLI::App& app);
 Action AddPsdCommand(CLI::App& app);
 Action AddAllanCommand(CLI::App& app);
 Action AddSimulateNoiseCommand(CLI::App& app);
+// Registers the rate-gyro dynamic-test reductions under `reduce`; the action returns −1
+// when none of them was invoked (command_reduce_dynamic.cc).
+using DynamicReduceAction = std::function<int()>;
+DynamicReduceAction AddReduceDynamicCommands(CLI::App& reduce);
 
 }  // namespace gyrolab::cli

@@ -211,5 +211,32 @@ grep -q "dropped" "$work/stdout" || { echo "FAIL allan_tau_dropped: no note"; fa
 expect_fail allan_hdf5_missing "no dataset '/nope'" -- "$gyrolab" allan --input "$work/noise.h5" --format hdf5 --column /nope --data rate --units deg/h --rate-hz 100 --out "$work/out"
 expect_fail allan_all_too_big "O\(N²\)" -- "$gyrolab" allan --input "$work/noise.h5" --format hdf5 --column /rate_deg_per_h --data rate --units deg/h --rate-hz 100 --taus all --out "$work/out"
 
+# --- rate gyro dynamic tests (docs/dynamic-tests.md) ------------------------------------------
+expect_ok run_step_response -- "$gyrolab" run "$src/scenarios/step_response.toml" --json --out "$work/step"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+for name in ["M_p", "zeta", "f_n", "t_90", "S_step"]:
+    assert f[name].get("truth") is not None, name
+    assert abs(f[name]["value"] - f[name]["truth"]) < 4 * f[name]["uncertainty"] + 0.005 * abs(f[name]["truth"]), f[name]
+PY
+expect_ok reduce_step_record -- "$gyrolab" reduce step-response --input "$work/step/record.csv" --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+assert doc["command"] == "reduce step-response"
+assert abs({x["name"]: x for x in doc["figures"]}["zeta"]["value"] - 0.5) < 0.01
+PY
+expect_fail reduce_frequency_two_segments "record.csv: the frequency response needs at least 3 test frequencies" -- \
+  "$gyrolab" reduce frequency-response --input "$work/step/record.csv" --out "$work/out"
+printf '# gyrolab_record = 1\ntime_s,position,ia,oa,readout_table_rate_deg_per_s,readout_pickoff_voltage_V\n' >"$work/nostep.csv"
+for k in 0 1 2 3 4 5 6 7; do echo "0.$k,1,Up,N,10,0.$k" >>"$work/nostep.csv"; done
+expect_fail reduce_step_without_step "nostep.csv: the table rate does not step" -- \
+  "$gyrolab" reduce step-response --input "$work/nostep.csv" --out "$work/out"
+printf '[scenario]\nprocedure = "frequency-response"\n[procedure]\nrate_amplitude_deg_per_s = 90\n' >"$work/stops.toml"
+expect_fail run_rate_beyond_stops "stops.toml:4:[0-9]+: procedure.rate_amplitude_deg_per_s: 90 deg/s reaches the gyro's stops" -- \
+  "$gyrolab" run "$work/stops.toml" --out "$work/out"
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -48,12 +48,14 @@ TEST(DynamicTestScenarios, ShippedFrequencyResponseRuns) {
   }
 }
 
-// The shipped gyro without friction: within 3σ of its own uncertainty over several seeds.
+// The shipped gyro made linear (no friction, no pickoff non-linearity, which raises the
+// first-harmonic gain by ¾ε(θ_a/θ_ε)² = 2e-4 at 1°): within 3σ over several seeds.
 TEST(DynamicTestScenarios, FrequencyResponseWithinThreeSigmaOverSeeds) {
   const std::string path = Shipped("frequency_response.toml");
   DynamicTestScenario s =
       ParseDynamicTestScenario(ReadScenarioText(path), path, "frequency-response");
   s.gyro.friction_torque = 0;
+  s.gyro.pickoff_nonlinearity = 0;
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     s.seed = seed;
     FrequencyResponseJobResult r = RunFrequencyResponseJob(s);

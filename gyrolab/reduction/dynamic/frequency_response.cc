@@ -202,8 +202,8 @@ FrequencyResponseResult ReduceFrequencyResponse(const records::TestRecord& recor
   }
   if (result.degrees_of_freedom > 0 && chi / result.degrees_of_freedom > 9.0) {
     result.quality_flags.push_back(fmt::format(
-        "χ²/dof = {:.3g}: the second-order model does not describe the points (resonances, "
-        "non-linearity, or a rate-integrating gyro)",
+        "χ²/dof = {:.3g}: the second-order model does not describe the points (bearing friction, "
+        "stops, non-linearity, or a rate-integrating gyro)",
         chi / result.degrees_of_freedom));
   }
   return result;

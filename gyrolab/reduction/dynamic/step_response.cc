@@ -65,7 +65,9 @@ StepResponseResult ReduceStepResponse(const records::TestRecord& record,
                          std::to_string(k0) + "; record a baseline before the step");
   }
   StepResponseResult res;
-  res.step_time_s = t[k0];
+  // The step happened between the last sample at the old rate and the first at the new one:
+  // the midpoint, ± (sample period)/√12, which every time measured from it inherits.
+  res.step_time_s = 0.5 * (t[k0 - 1] + t[k0]);
   res.rate_step = r1 - r0;
   double v0 = 0, var0 = 0;
   for (std::size_t k = 0; k < k0; ++k) v0 += v[k];
@@ -92,7 +94,7 @@ StepResponseResult ReduceStepResponse(const records::TestRecord& record,
   const double dt = after > 1 ? tt[1] - tt[0] : 0.0;
   const double quantum = dt / std::sqrt(12.0);
   auto time_sigma = [&](double slope) {
-    return std::hypot(quantum, slope != 0 ? sy / std::fabs(slope) : 0.0);
+    return std::hypot(std::sqrt(2.0) * quantum, slope != 0 ? sy / std::fabs(slope) : 0.0);
   };
   double t10 = 0, s10 = 0, t90 = 0, s90 = 0;
   if (!Crossing(tt, y, 0, 0.1, t10, s10) || !Crossing(tt, y, 0, 0.9, t90, s90)) {
@@ -118,7 +120,7 @@ StepResponseResult ReduceStepResponse(const records::TestRecord& record,
   const double mp = yp - 1.0;
   if (mp > std::max(3.0 * sy, 1e-9)) {
     res.overshoot = {mp, sy};
-    res.peak_time = {tp, std::hypot(quantum, dt)};  // curvature-limited: a sample either way
+    res.peak_time = {tp, std::hypot(quantum, dt)};  // step instant; curvature: a sample
     const double l = std::log(mp);
     const double zeta = -l / std::sqrt(kPi * kPi + l * l);
     const double dzeta_dl = -kPi * kPi / std::pow(kPi * kPi + l * l, 1.5);

@@ -4,8 +4,9 @@
 // applied about the sensitive axis"). Derivation: docs/dynamic-tests.md.
 //
 // The record holds the table rate (readout) and the gyro output around one rate step. The
-// step instant t₀ is the first sample whose rate has moved more than half-way from the first
-// sample's rate to the last sample's; the output before it gives the baseline V₀ and its
+// step instant t₀ is the midpoint between the last sample at the old rate and the first whose
+// rate has moved more than half-way from the first sample's rate to the last sample's
+// (± Δt/√12, inherited by every time below); the output before it gives the baseline V₀ and its
 // noise σ, the last `final_fraction` of the record the final value V∞. With the normalised
 // response y = (V − V₀)/(V∞ − V₀), times measured from t₀ and linear interpolation between
 // samples:
@@ -16,8 +17,8 @@
 //   step sensitivity (V∞ − V₀)/(r₁ − r₀), V per rad/s
 //   from M_p > 0 (second-order model, eq 27-32): ζ = −ln M_p / √(π² + ln² M_p),
 //   ω_n = π / (t_p √(1 − ζ²))
-// Uncertainties: times ±(sample period)/√12 combined with σ_y divided by the local slope;
-// M_p ± σ_y; ζ and ω_n propagated from M_p and t_p.
+// Uncertainties: times ±√2·(sample period)/√12 (step instant and crossing) combined with σ_y
+// divided by the local slope; M_p ± σ_y; ζ and ω_n propagated from M_p and t_p.
 #include <string>
 #include <vector>
 

@@ -20,13 +20,13 @@ records::TestRecord StepRecord(double zeta, double wn, double dt, double noise,
                                std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n01;
-  const double s = 12.9, r = 0.3, t0 = 0.05;  // V per rad/s, rad/s step, step time
+  const double s = 12.9, r = 0.3, t0 = 0.05 - dt / 2;  // V per rad/s, rad/s step, step time
   records::TestRecord rec;
   rec.readouts = {{"table_rate_rad_per_s", {}}, {"pickoff_voltage_V", {}}};
   for (int k = 0; k * dt < 0.6; ++k) {
     const double t = k * dt;
     rec.time_s.push_back(t);
-    rec.readouts[0].values.push_back(t >= t0 - 1e-12 ? r : 0.0);
+    rec.readouts[0].values.push_back(t >= t0 ? r : 0.0);  // the step between two samples
     rec.readouts[1].values.push_back(0.02 + s * r * second_order::StepResponse(zeta, wn, t - t0) +
                                      noise * n01(rng));
   }
@@ -46,7 +46,7 @@ TEST(StepResponse, MatchesTheClosedFormWithNoiseOff) {
   for (double zeta : {0.2, 0.5, 0.7}) {
     const auto res = ReduceStepResponse(StepRecord(zeta, wn, 5e-5, 0.0, 1));
     const double wd = wn * std::sqrt(1 - zeta * zeta);
-    EXPECT_NEAR(res.step_time_s, 0.05, 1e-9);
+    EXPECT_NEAR(res.step_time_s, 0.05 - 5e-5 / 2, 1e-9);
     EXPECT_NEAR(res.sensitivity.value, 12.9, 1e-4);
     EXPECT_NEAR(res.overshoot.value, second_order::PeakOvershoot(zeta), 1e-5) << zeta;
     EXPECT_NEAR(res.peak_time.value, kPi / wd, 1e-6);

@@ -91,7 +91,9 @@ Action AddReduceCommand(CLI::App& app) {
   const Action tumble = AddReduceTumbleCommand(*reduce);
   const auto rate_table = AddReduceRateTableCommand(*reduce);
   const Action drift_run = AddReduceDriftRunCommand(*reduce);
+  const auto dynamic = AddReduceDynamicCommands(*reduce);
   return [=]() {
+    if (const int rc = dynamic(); rc >= 0) return rc;
     if (reduce->got_subcommand("tumble")) return tumble();
     if (reduce->got_subcommand("drift-run")) return drift_run();
     if (const auto code = rate_table()) return *code;

@@ -5,6 +5,7 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/io/drift_run_job.h"
+#include "gyrolab/io/dynamic_test_run.h"
 #include "gyrolab/io/population_job.h"
 #include "gyrolab/io/rate_table_job.h"
 #include "gyrolab/io/scenario_sections.h"
@@ -51,6 +52,8 @@ constexpr ScenarioJob kJobs[] = {
      &RunDriftRunScenario},
     {"vibration", "anisoelastic and rectified drift on a shaker (pp. 33-35)",
      &RunVibrationScenario},
+    {"frequency-response", kFrequencyResponseDescription, &RunFrequencyResponseScenario},
+    {"step-response", kStepResponseDescription, &RunStepResponseScenario},
 };
 
 std::string KnownProcedures() {

@@ -19,6 +19,11 @@ TestRig Mount(const std::shared_ptr<const sim::System>& instrument,
   b.Connect(f, kCaseRatePort, u, "w_ib_c");
   b.Connect(f, kCaseSpecificForcePort, u, "f_ib_c");
   for (const auto& link : feedback) b.Connect(u, link.instrument_output, f, link.fixture_input);
+  // Instrument inputs other than the case inputs (a lab current supply, a turn-on bias) are
+  // rig inputs under their own names, for Command steps.
+  for (const auto& port : instrument->input_ports()) {
+    if (port.name != "w_ib_c" && port.name != "f_ib_c") b.ExportInput(u, port.name, port.name);
+  }
   std::string attitude_input;
   for (const auto& port : fixture->input_ports()) {
     const bool fed = std::any_of(feedback.begin(), feedback.end(), [&](const FixtureFeedback& l) {

@@ -37,7 +37,8 @@ struct FixtureFeedback {
 
 // Mounts `instrument` (a System with inputs w_ib_c and f_ib_c) on `fixture` (a System with the
 // outputs of lab/fixture.h) at `site`. Exported: every fixture input not fed back, under its
-// own name; every instrument output (through a meter as below); the fixture's w_ib_c as
+// own name; every instrument input other than w_ib_c and f_ib_c, under its own name; every
+// instrument output (through a meter as below); the fixture's w_ib_c as
 // "case_rate", f_ib_c as "case_specific_force", and each other fixture output as
 // "<fixture name>_<port>". Throws WiringError for a missing port or a size mismatch.
 TestRig Mount(const std::shared_ptr<const sim::System>& instrument,

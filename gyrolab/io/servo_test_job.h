@@ -1,0 +1,29 @@
+#pragma once
+// The six-position servo test job, end to end: scenario → uncaptured gyro (rung 2) on a servo
+// table slaved to its pickoff → SixPositionServoTest (with a turn-on bias per series) →
+// TestRecord → ReduceServoTest → figures with truth.
+#include <vector>
+
+#include "gyrolab/core/figure.h"
+#include "gyrolab/io/servo_test_scenario.h"
+#include "gyrolab/records/test_record.h"
+#include "gyrolab/reduction/servo_test.h"
+
+namespace gyrolab::io {
+
+struct ServoTestJobResult {
+  records::TestRecord record;
+  reduction::ServoTestResult reduction;
+  std::vector<double> turn_on_bias_rad_per_s;  // injected, one per series
+  Figures figures;                             // with truth
+};
+
+ServoTestJobResult RunServoTestJob(const ServoTestScenario& scenario);
+
+// Truth of the servo figures: MU_IA = mu_ia·g, MU_SA = mu_sa·g (g local), every restraint
+// = R + mean turn-on bias + K_spring·V₀/(K_p·H) (the flex-lead spring at the float's rest angle
+// −V₀/K_p). In deg/h by figure name.
+void AttachServoTestTruth(const instruments::FloatedGyroParameters& gyro, const earth::Site& site,
+                          const std::vector<double>& turn_on_bias_rad_per_s, Figures& figures);
+
+}  // namespace gyrolab::io

@@ -5,6 +5,7 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/io/scenario_sections.h"
+#include "gyrolab/io/servo_test_job.h"
 #include "gyrolab/io/six_position_job.h"
 #include "gyrolab/io/six_position_scenario.h"
 
@@ -36,6 +37,10 @@ JobOutput RunSixPosition(std::string_view text, const std::string& source,
 constexpr ScenarioJob kJobs[] = {
     {"six-position-rate", "six-position rate test of a floated rate-integrating gyro (p. 15)",
      &RunSixPosition},
+    {"six-position-servo", "six-position servo test on a servo table (pp. 13-14)",
+     &RunServoTestScenario},
+    {"torquer-linearity", "torquer linearity by the servo-table method (p. 11)",
+     &RunTorquerLinearityScenario},
 };
 
 std::string KnownProcedures() {

@@ -1,5 +1,9 @@
 #include "gyrolab/io/servo_test_job.h"
 
+#include <fmt/format.h>
+
+#include "gyrolab/io/torquer_linearity_job.h"
+
 #include "gyrolab/core/random.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/io/servo_rig.h"
@@ -57,6 +61,50 @@ ServoTestJobResult RunServoTestJob(const ServoTestScenario& scenario) {
   result.figures = result.reduction.ToFigures();
   AttachServoTestTruth(scenario.gyro, scenario.site, result.turn_on_bias_rad_per_s, result.figures);
   return result;
+}
+
+}  // namespace gyrolab::io
+
+namespace gyrolab::io {
+
+JobOutput RunServoTestScenario(std::string_view text, const std::string& source,
+                               std::optional<std::uint64_t> seed) {
+  ServoTestScenario scenario = ParseServoTestScenario(text, source);
+  if (seed) scenario.seed = *seed;
+  ServoTestJobResult result = RunServoTestJob(scenario);
+  JobOutput out;
+  out.name = scenario.name;
+  out.procedure = result.record.procedure;
+  out.seed = scenario.seed;
+  out.figures = std::move(result.figures);
+  out.notes = result.reduction.quality_flags;
+  out.summary = fmt::format(
+      "site latitude {:.4f}°, seed {}, {} series × 6 positions × {} timings through {:.6g}°",
+      (scenario.site.latitude_rad * u::rad).in(u::deg), scenario.seed, scenario.procedure.series,
+      scenario.reduction.timings, (scenario.reduction.precise_angle_rad * u::rad).in(u::deg));
+  nlohmann::json biases = nlohmann::json::array();
+  for (double b : result.turn_on_bias_rad_per_s) biases.push_back(b / u::deg_per_h.si());
+  out.details["turn_on_bias_deg_per_h"] = biases;
+  out.record = std::move(result.record);
+  return out;
+}
+
+JobOutput RunTorquerLinearityScenario(std::string_view text, const std::string& source,
+                                      std::optional<std::uint64_t> seed) {
+  TorquerLinearityScenario scenario = ParseTorquerLinearityScenario(text, source);
+  if (seed) scenario.seed = *seed;
+  TorquerLinearityJobResult result = RunTorquerLinearityJob(scenario);
+  JobOutput out;
+  out.name = scenario.name;
+  out.procedure = result.record.procedure;
+  out.seed = scenario.seed;
+  out.figures = std::move(result.figures);
+  out.notes = result.reduction.quality_flags;
+  out.summary =
+      fmt::format("servo position {}, null current {:.6g} mA, {} current levels", scenario.position,
+                  result.null_current_A * 1e3, result.reduction.levels.size());
+  out.record = std::move(result.record);
+  return out;
 }
 
 }  // namespace gyrolab::io

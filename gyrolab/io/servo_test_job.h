@@ -27,3 +27,18 @@ void AttachServoTestTruth(const instruments::FloatedGyroParameters& gyro, const 
                           const std::vector<double>& turn_on_bias_rad_per_s, Figures& figures);
 
 }  // namespace gyrolab::io
+
+#include <optional>
+#include <string_view>
+
+#include "gyrolab/io/scenario_jobs.h"
+
+namespace gyrolab::io {
+
+// `gyrolab run` entries (scenario_jobs.cc): parse, apply the seed override, run, summarise.
+JobOutput RunServoTestScenario(std::string_view text, const std::string& source,
+                               std::optional<std::uint64_t> seed);
+JobOutput RunTorquerLinearityScenario(std::string_view text, const std::string& source,
+                                      std::optional<std::uint64_t> seed);
+
+}  // namespace gyrolab::io

@@ -230,7 +230,11 @@ ServoTestResult ReduceServoTest(const records::TestRecord& record,
     Eigen::Matrix<double, 5, 1> ss = Eigen::Matrix<double, 5, 1>::Zero();
     for (const auto& s : result.series) ss += (s.values - mean).cwiseAbs2();
     result.day_to_day = (ss / (count - 1)).cwiseSqrt();
-    uncertainty = result.day_to_day / std::sqrt(count);
+    // The larger of the between-series standard error and the within-series one: the first
+    // is itself uncertain with few series, the second misses day-to-day changes.
+    Eigen::Matrix<double, 5, 1> within = Eigen::Matrix<double, 5, 1>::Zero();
+    for (const auto& s : result.series) within += s.covariance.diagonal() / (count * count);
+    uncertainty = (result.day_to_day.cwiseAbs2() / count).cwiseMax(within).cwiseSqrt();
   } else {
     result.day_to_day.setConstant(std::numeric_limits<double>::quiet_NaN());
     uncertainty = result.series.front().covariance.diagonal().cwiseSqrt();

@@ -24,8 +24,9 @@
 // turned through null"), and `timings` consecutive intervals T_j give S_j = α/T_j (signed).
 //
 // Uncertainty: per series σ̂²(AᵀA)⁻¹ from the timing residuals; for the means over N ≥ 2
-// series the standard error s/√N of the series values (includes day-to-day changes), and
-// for one series the series covariance. Short-term repeatability: the pooled standard
+// series the larger of the standard error s/√N of the series values (includes day-to-day
+// changes) and the within-series one √(Σ σ²_series)/N, and for one series the series
+// covariance. Short-term repeatability: the pooled standard
 // deviation of the timings about their position means. Day-to-day repeatability: the
 // standard deviation of each coefficient over the series.
 #include <cstddef>

@@ -16,9 +16,9 @@
 namespace gyrolab::procedures {
 
 struct TorquerLinearityOptions {
-  records::GyroOrientation orientation;  // default IA N... set by the caller; see below
+  records::GyroOrientation orientation;  // DefaultTorquerLinearityOptions: IA Up, OA N
   double null_current_A = 0.0;           // i₀: holds the float at null (table at rest)
-  std::vector<double> steps_A = {0.005, 0.01, 0.02, 0.05, 0.1};  // Δ_k > 0
+  std::vector<double> steps_A = {0.005, 0.01, 0.02, 0.04, 0.08};  // Δ_k > 0
   double settle_s = 30.0;
   double record_s = 60.0;
   double sample_rate_hz = 10.0;

@@ -88,7 +88,9 @@ Action AddReduceCommand(CLI::App& app) {
       "multi-position-rate",
       "Least-squares fit of K, R, MU_IA, MU_SA (and S) to any set of >= 4 positions");
   AddCommon(multi_cmd, *multi);
+  const ReduceSubcommands servo = AddReduceServoCommands(reduce);
   return [=]() {
+    if (servo.parsed()) return servo.run();
     // A reduction that its data cannot determine is an input problem of that file.
     try {
       return RunReduction(six_cmd, *six, *multi);

@@ -19,4 +19,12 @@ Action AddPsdCommand(CLI::App& app);
 Action AddAllanCommand(CLI::App& app);
 Action AddSimulateNoiseCommand(CLI::App& app);
 
+// Subcommands of `gyrolab reduce` registered from their own files: whether one of them was
+// parsed, and its action.
+struct ReduceSubcommands {
+  std::function<bool()> parsed;
+  Action run;
+};
+ReduceSubcommands AddReduceServoCommands(CLI::App* reduce);  // servo-test, torquer-linearity
+
 }  // namespace gyrolab::cli

@@ -178,6 +178,18 @@ TorquerLinearityResult ReduceTorquerLinearity(const records::TestRecord& record,
   k_up /= static_cast<double>(result.pairs.size());
   k_down /= static_cast<double>(result.pairs.size());
   result.asymmetry = (k_up - k_down) / (0.5 * (k_up + k_down));
+  // K₊ − K₋ = (1/n)Σ(2S(i₀) − S(i₀+Δ_k) − S(i₀−Δ_k))/Δ_k with independent level rates of
+  // variance σ̂² (the cubic fit's residual variance).
+  {
+    const auto np = static_cast<double>(result.pairs.size());
+    double sum_inv = 0, sum_inv2 = 0;
+    for (const auto& p : result.pairs) {
+      sum_inv += 1.0 / p.step_A;
+      sum_inv2 += 1.0 / (p.step_A * p.step_A);
+    }
+    const double var = s2 * (std::pow(2.0 * sum_inv / np, 2) + 2.0 * sum_inv2 / (np * np));
+    result.asymmetry_uncertainty = std::sqrt(var) / std::fabs(0.5 * (k_up + k_down));
+  }
   if (dof < 2) {
     result.quality_flags.push_back("few levels: the cubic fit's uncertainty rests on " +
                                    std::to_string(static_cast<int>(dof)) + " residual(s)");
@@ -207,7 +219,7 @@ Figures TorquerLinearityResult::ToFigures() const {
              "best-straight-line scale factor"),
       figure("nonlinearity", nonlinearity * 1e6, nan, "ppm",
              "max deviation from the best straight line / full scale"),
-      figure("asymmetry", asymmetry * 1e6, nan, "ppm",
+      figure("asymmetry", asymmetry * 1e6, asymmetry_uncertainty * 1e6, "ppm",
              "(K up − K down)/K: increase vs decrease of current"),
   };
 }

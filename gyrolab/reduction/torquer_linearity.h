@@ -51,12 +51,13 @@ struct TorquerPair {
 };
 
 struct TorquerLinearityResult {
-  Estimate K;               // rad/s per A (cubic fit)
-  Estimate k3;              // 1/A²
-  Estimate null_rate;       // S₀, rad/s (table rate at zero current)
-  double K_bsl = 0;         // best-straight-line scale factor, rad/s per A
-  double nonlinearity = 0;  // max BSL residual / full scale (dimensionless)
-  double asymmetry = 0;     // (K₊ − K₋)/K̄
+  Estimate K;                        // rad/s per A (cubic fit)
+  Estimate k3;                       // 1/A²
+  Estimate null_rate;                // S₀, rad/s (table rate at zero current)
+  double K_bsl = 0;                  // best-straight-line scale factor, rad/s per A
+  double nonlinearity = 0;           // max BSL residual / full scale (dimensionless)
+  double asymmetry = 0;              // (K₊ − K₋)/K̄
+  double asymmetry_uncertainty = 0;  // 1σ from the fit's residual variance (independent levels)
   double null_current_A = 0;
   std::vector<TorquerLevel> levels;
   std::vector<TorquerPair> pairs;

@@ -211,5 +211,30 @@ grep -q "dropped" "$work/stdout" || { echo "FAIL allan_tau_dropped: no note"; fa
 expect_fail allan_hdf5_missing "no dataset '/nope'" -- "$gyrolab" allan --input "$work/noise.h5" --format hdf5 --column /nope --data rate --units deg/h --rate-hz 100 --out "$work/out"
 expect_fail allan_all_too_big "O\(N²\)" -- "$gyrolab" allan --input "$work/noise.h5" --format hdf5 --column /rate_deg_per_h --data rate --units deg/h --rate-hz 100 --taus all --out "$work/out"
 
+# --- servo table: six-position servo test and torquer linearity (docs/servo-test.md) ----------
+expect_ok servo_run -- "$gyrolab" run "$src/scenarios/servo_test.toml" --seed 3 --json --out "$work/servo"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+for name in ("MU_IA", "MU_SA", "R_IAV", "R_SAVN", "R_SAVS"):
+    assert f[name]["truth"] is not None, name
+PY
+expect_ok servo_reduce -- "$gyrolab" reduce servo-test --input "$work/servo/record.csv" --precise-angle 0.01 --json
+grep -q '"MU_SA"' "$work/stdout" || { echo "FAIL servo_reduce figures"; failures=$((failures + 1)); }
+# A series without position 3 (code 23), and a precise angle the table never turned through.
+grep -v '^[^,]*,23,' "$work/servo/record.csv" >"$work/servo_missing.csv"
+expect_fail servo_missing_position "servo_missing.csv.*series 2 has no position 3" -- "$gyrolab" reduce servo-test --input "$work/servo_missing.csv" --precise-angle 0.01 --out "$work/out"
+expect_fail servo_angle_too_large "record longer or use a smaller precise_angle" -- "$gyrolab" reduce servo-test --input "$work/servo/record.csv" --precise-angle 1 --out "$work/out"
+expect_fail servo_no_angle "precise-angle is required" -- "$gyrolab" reduce servo-test --input "$work/servo/record.csv" --out "$work/out"
+expect_ok torquer_run -- "$gyrolab" run "$src/scenarios/torquer_linearity.toml" --json --out "$work/torquer"
+expect_ok torquer_reduce -- "$gyrolab" reduce torquer-linearity --input "$work/torquer/record.csv" --json
+grep -q '"k3"' "$work/stdout" || { echo "FAIL torquer_reduce figures"; failures=$((failures + 1)); }
+# Level 3 (i0 − 5 mA) removed: level 2 (i0 + 5 mA) has no partner.
+grep -v '^[^,]*,3,' "$work/torquer/record.csv" >"$work/torquer_unpaired.csv"
+expect_fail torquer_unpaired "torquer_unpaired.csv.*no partner" -- "$gyrolab" reduce torquer-linearity --input "$work/torquer_unpaired.csv" --out "$work/out"
+printf '[scenario]\nprocedure = "six-position-servo"\n[procedure]\nseries = 12\n' >"$work/servo_bad.toml"
+expect_fail servo_scenario_range "servo_bad.toml:4.*series.*1-9" -- "$gyrolab" run "$work/servo_bad.toml" --out "$work/out"
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -92,7 +92,9 @@ Action AddReduceCommand(CLI::App& app) {
   const auto rate_table = AddReduceRateTableCommand(*reduce);
   const Action drift_run = AddReduceDriftRunCommand(*reduce);
   const auto dynamic = AddReduceDynamicCommands(*reduce);
+  const ReduceSubcommands servo = AddReduceServoCommands(reduce);
   return [=]() {
+    if (servo.parsed()) return servo.run();
     if (const int rc = dynamic(); rc >= 0) return rc;
     if (reduce->got_subcommand("tumble")) return tumble();
     if (reduce->got_subcommand("drift-run")) return drift_run();

@@ -28,4 +28,12 @@ Action AddSimulateNoiseCommand(CLI::App& app);
 using DynamicReduceAction = std::function<int()>;
 DynamicReduceAction AddReduceDynamicCommands(CLI::App& reduce);
 
+// Subcommands of `gyrolab reduce` registered from their own files: whether one of them was
+// parsed, and its action.
+struct ReduceSubcommands {
+  std::function<bool()> parsed;
+  Action run;
+};
+ReduceSubcommands AddReduceServoCommands(CLI::App* reduce);  // servo-test, torquer-linearity
+
 }  // namespace gyrolab::cli

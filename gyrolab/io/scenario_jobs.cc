@@ -9,6 +9,7 @@
 #include "gyrolab/io/population_job.h"
 #include "gyrolab/io/rate_table_job.h"
 #include "gyrolab/io/scenario_sections.h"
+#include "gyrolab/io/servo_test_job.h"
 #include "gyrolab/io/six_position_job.h"
 #include "gyrolab/io/six_position_scenario.h"
 #include "gyrolab/io/tumble_job.h"
@@ -54,6 +55,10 @@ constexpr ScenarioJob kJobs[] = {
      &RunVibrationScenario},
     {"frequency-response", kFrequencyResponseDescription, &RunFrequencyResponseScenario},
     {"step-response", kStepResponseDescription, &RunStepResponseScenario},
+    {"six-position-servo", "six-position servo test on a servo table (pp. 13-14)",
+     &RunServoTestScenario},
+    {"torquer-linearity", "torquer linearity by the servo-table method (p. 11)",
+     &RunTorquerLinearityScenario},
 };
 
 std::string KnownProcedures() {

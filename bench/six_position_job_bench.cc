@@ -1,7 +1,9 @@
-// Wall time of the main job: the full six-position rate test simulated through the rung-3
-// loop (6 × 62 s at 100 µs RK4 steps) and reduced.
+// Wall time of the main job — the acceptance test of one gyro (six-position rate test, tumble
+// test, rate-table tests through the rung-3 loop, three 8-h drift runs on rung 1) — and of its
+// six-position rate test alone (6 × 302 s at 100 µs RK4 steps, reduced).
 #include <benchmark/benchmark.h>
 
+#include "gyrolab/io/acceptance_job.h"
 #include "gyrolab/io/six_position_job.h"
 
 namespace gyrolab {
@@ -15,6 +17,15 @@ void BM_MainJobSixPositionRateTest(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MainJobSixPositionRateTest)->Unit(benchmark::kSecond)->Iterations(3);
+
+void BM_MainJobAcceptance(benchmark::State& state) {
+  const auto scenario = io::DefaultAcceptanceScenario();
+  for (auto _ : state) {
+    auto result = io::RunAcceptance(scenario);
+    benchmark::DoNotOptimize(result.figures.data());
+  }
+}
+BENCHMARK(BM_MainJobAcceptance)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace gyrolab

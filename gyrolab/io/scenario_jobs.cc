@@ -4,6 +4,7 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/io/acceptance_job.h"
 #include "gyrolab/io/drift_run_job.h"
 #include "gyrolab/io/dynamic_test_run.h"
 #include "gyrolab/io/population_job.h"
@@ -43,6 +44,8 @@ JobOutput RunSixPosition(std::string_view text, const std::string& source,
 constexpr ScenarioJob kJobs[] = {
     {"six-position-rate", "six-position rate test of a floated rate-integrating gyro (p. 15)",
      &RunSixPosition},
+    {"gyro-acceptance", "acceptance test of one gyro: rate, tumble, rate-table, drift runs",
+     &RunAcceptanceJob},
     {"gyro-population", "a lot of gyros through rate tests and drift runs: fig 17's table",
      &RunPopulationJob},
     {"tumble", "tumble test: harmonic drift coefficients, polar and equatorial axis",
@@ -93,8 +96,7 @@ JobOutput RunScenarioFile(const std::string& path, std::optional<std::uint64_t> 
 }
 
 JobOutput RunDefaultJob(std::optional<std::uint64_t> seed) {
-  JobOutput out = SixPositionOutput(DefaultSixPositionScenario(), seed);
-  return out;
+  return AcceptanceOutput(DefaultAcceptanceScenario(), seed);
 }
 
 }  // namespace gyrolab::io

@@ -44,7 +44,8 @@ std::span<const ScenarioJob> ScenarioJobs();
 JobOutput RunScenarioText(std::string_view text, const std::string& source,
                           std::optional<std::uint64_t> seed);
 JobOutput RunScenarioFile(const std::string& path, std::optional<std::uint64_t> seed);
-// The built-in main job (`gyrolab run` without a file).
+// The built-in main job (`gyrolab run` without a file): the acceptance test of one gyro
+// (acceptance_job.h).
 JobOutput RunDefaultJob(std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::io

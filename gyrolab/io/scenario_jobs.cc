@@ -7,6 +7,7 @@
 #include "gyrolab/io/acceptance_job.h"
 #include "gyrolab/io/drift_run_job.h"
 #include "gyrolab/io/dynamic_test_run.h"
+#include "gyrolab/io/fault_signature_job.h"
 #include "gyrolab/io/population_job.h"
 #include "gyrolab/io/rate_table_job.h"
 #include "gyrolab/io/scenario_sections.h"
@@ -46,6 +47,8 @@ constexpr ScenarioJob kJobs[] = {
      &RunSixPosition},
     {"gyro-acceptance", "acceptance test of one gyro: rate, tumble, rate-table, drift runs",
      &RunAcceptanceJob},
+    {"fault-signature", "faults of fig 22-28 injected into a tumbling gyro and diagnosed",
+     &RunFaultSignatureJob},
     {"gyro-population", "a lot of gyros through rate tests and drift runs: fig 17's table",
      &RunPopulationJob},
     {"tumble", "tumble test: harmonic drift coefficients, polar and equatorial axis",

@@ -505,5 +505,18 @@ expect_fail torquer_unpaired "torquer_unpaired.csv.*no partner" -- "$gyrolab" re
 printf '[scenario]\nprocedure = "six-position-servo"\n[procedure]\nseries = 12\n' >"$work/servo_bad.toml"
 expect_fail servo_scenario_range "servo_bad.toml:4.*series.*1-9" -- "$gyrolab" run "$work/servo_bad.toml" --out "$work/out"
 
+# --- fault-signature scenario -----------------------------------------------------------------
+expect_ok fault_signature_run -- "$gyrolab" run "$src/scenarios/fault_signature.toml" --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+for f in doc["figures"]:
+    if f["name"].endswith("_detected"):
+        assert f["value"] == f["truth"], f
+assert [x["fault"] for x in doc["findings"]] == ["mass-shift"], doc["findings"]
+PY
+printf '[scenario]\nprocedure = "fault-signature"\n[procedure]\ncycles = 1\n' >"$work/fs.toml"
+expect_fail fault_signature_cycles "fs.toml:4:.*cycles.*between 2 and 100" -- "$gyrolab" run "$work/fs.toml" --out "$work/out"
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

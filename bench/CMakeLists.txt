@@ -1,5 +1,5 @@
 # Google Benchmark programs for the hot paths. Run: build/release/bench/gyrolab_bench
 add_executable(gyrolab_bench gyro_simulation_bench.cc six_position_job_bench.cc parse_bench.cc
-  allan_bench.cc)
+  allan_bench.cc stream_bench.cc)
 target_compile_options(gyrolab_bench PRIVATE ${GYROLAB_WARNINGS})
 target_link_libraries(gyrolab_bench PRIVATE gyrolab::io benchmark::benchmark_main)

@@ -1,11 +1,16 @@
 // gyrolab allan --input FILE --data KIND --units U [--rate-hz F] [--taus GRID]
 //               [--stats oadev,mdev,…] [--confidence 0.683] [--json] [--out DIR]
+//               [--stream] [--memory-limit SIZE] [--scratch-dir DIR] [--chunk-size SIZE]
 // The Allan-variance family (NIST SP 1065) with χ² confidence intervals from Greenhall's
-// equivalent degrees of freedom and the identified power-law noise at each τ.
+// equivalent degrees of freedom and the identified power-law noise at each τ. A file whose
+// in-memory analysis would exceed --memory-limit (or any file with --stream) is streamed into
+// scratch files (io/streamed_input.h): bounded memory, the same results bit for bit.
 #include <unistd.h>
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <span>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -28,6 +33,7 @@ namespace a = gyrolab::reduction::allan;
 
 struct AllanCli {
   SeriesCli series;
+  StreamCli stream;
   std::string taus = "octave";
   std::vector<std::string> stats = {"oadev"};
   double confidence = 0.683;
@@ -36,11 +42,44 @@ struct AllanCli {
   bool fit = false;
 };
 
+// The record as the statistics see it, from the in-memory or the streamed path.
+struct AllanRecord {
+  std::optional<io::AnalysisInput> memory;
+  std::optional<io::StreamedInput> streamed;
+  std::span<const double> phase;
+  double tau0_s = 0;
+  io::DataKind kind = io::DataKind::kRate;
+  units::NamedUnit output_unit, integrated_unit;
+  std::vector<std::string> notes;
+  ArrayStorage storage;  // of the prefix sums: the scratch directory when streamed
+};
+
+void LoadRecord(const AllanCli& o, AllanRecord& r) {
+  const std::string& path = o.series.inputs.front();
+  auto take = [&r](const auto& in) {
+    r.tau0_s = in.tau0_s;
+    r.kind = in.kind;
+    r.output_unit = in.output_unit;
+    r.integrated_unit = in.integrated_unit;
+    r.notes = in.notes;
+  };
+  if (ShouldStream(o.stream, o.series, path)) {
+    const auto& in = r.streamed.emplace(io::StreamAnalysisInput(
+        path, ReadOptionsOf(o.series), AnalysisOptionsOf(o.series), StreamOptionsOf(o.stream)));
+    take(in);
+    r.phase = in.phase();
+    r.storage = in.storage;
+  } else {
+    const auto& in = r.memory.emplace(LoadAnalysisInput(o.series, path));
+    take(in);
+    r.phase = in.phase;
+  }
+}
+
 // IEEE Std 952 Annex C noise terms fitted jointly to the overlapping Allan variance of the
 // record on an octave grid, and the classic slope read-off beside them ("readoff_…").
-Figures FitNoise(const a::PhaseSeries& series, const io::AnalysisInput& in,
-                 std::vector<std::string>& notes) {
-  if (in.kind == io::DataKind::kPhase || in.kind == io::DataKind::kFrequency) {
+Figures FitNoise(const a::PhaseSeries& series, io::DataKind kind, std::vector<std::string>& notes) {
+  if (kind == io::DataKind::kPhase || kind == io::DataKind::kFrequency) {
     throw InputError(
         "--fit identifies inertial noise terms: use it with gyro or accelerometer "
         "data (--data rate, angle, increment, specific-force, velocity-increment)");
@@ -54,8 +93,8 @@ Figures FitNoise(const a::PhaseSeries& series, const io::AnalysisInput& in,
     curve.avar.push_back(p.deviation * p.deviation);
   }
   curve.sample_count = series.size() - 1;
-  curve.sample_period_s = in.tau0_s;
-  const bool gyro = in.is_gyro();
+  curve.sample_period_s = series.tau0_s();
+  const bool gyro = io::IsGyro(kind);
   const auto fit = reduction::noise::FitNoiseModel(curve);
   Figures figures = fit.ToFigures(gyro);
   figures.push_back(
@@ -127,11 +166,13 @@ int RunAllan(const AllanCli& o) {
     }
     statistics.push_back(*s);
   }
-  const LoadedInput loaded = LoadAnalysisInput(o.series, o.series.inputs.front());
-  const io::AnalysisInput& in = loaded.input;
-  std::vector<std::string> notes = loaded.notes;
+  const bool progress = isatty(STDERR_FILENO) != 0;
+  if (progress) std::cerr << "gyrolab allan: reading …\r" << std::flush;
+  AllanRecord in;
+  LoadRecord(o, in);
+  std::vector<std::string> notes = in.notes;
   const std::size_t n = in.phase.size();
-  const a::PhaseSeries series(in.phase, in.tau0_s);
+  const a::PhaseSeries series(in.phase, in.tau0_s, in.storage);
   std::vector<a::AllanRequest> requests;
   for (const auto statistic : statistics) {
     a::TauSelection selection = SelectGrid(o.taus, statistic, n, in.tau0_s);
@@ -147,7 +188,6 @@ int RunAllan(const AllanCli& o) {
     }
     requests.push_back({statistic, selection.m});
   }
-  const bool progress = isatty(STDERR_FILENO) != 0;
   if (progress) std::cerr << "gyrolab allan: " << n << " points, computing …\r" << std::flush;
   const auto results = series.Compute(requests);
   if (progress) std::cerr << std::string(60, ' ') << '\r' << std::flush;
@@ -192,15 +232,16 @@ int RunAllan(const AllanCli& o) {
     statistics_json[std::string(a::StatisticKey(statistic))] = j;
   }
   Figures figures;
-  if (o.fit) figures = FitNoise(series, in, notes);
+  if (o.fit) figures = FitNoise(series, in.kind, notes);
   nlohmann::json doc = io::ResultDocument("allan", figures);
   doc["statistics"] = statistics_json;
   doc["confidence"] = o.confidence;
   doc["points"] = n;
   doc["tau0_s"] = in.tau0_s;
+  doc["streamed"] = in.streamed.has_value();
   doc["notes"] = notes;
-  std::string text = fmt::format("{} points, τ0 = {:g} s, confidence {:g} (χ², Greenhall EDF)\n", n,
-                                 in.tau0_s, o.confidence) +
+  std::string text = fmt::format("{} points{}, τ0 = {:g} s, confidence {:g} (χ², Greenhall EDF)\n",
+                                 n, in.streamed ? " (streamed)" : "", in.tau0_s, o.confidence) +
                      table;
   if (!figures.empty()) {
     text += "\nnoise terms (IEEE Std 952 Annex C)\n" + io::FiguresTable(figures);
@@ -215,6 +256,7 @@ Action AddAllanCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "allan", "Allan-variance family (NIST SP 1065) with confidence intervals and noise type");
   AddSeriesOptions(cmd, o->series, false);
+  AddStreamOptions(cmd, o->stream);
   cmd->add_option("--taus", o->taus,
                   "octave (default), decade, all, N-per-decade or a list of "
                   "τ in seconds");

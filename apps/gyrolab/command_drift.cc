@@ -44,9 +44,8 @@ int RunDrift(const DriftCli& o) {
   std::vector<double> run_means;
   std::string unit_name;
   for (const auto& path : o.series.inputs) {
-    LoadedInput loaded = LoadAnalysisInput(o.series, path);
-    io::AnalysisInput& in = loaded.input;
-    notes.insert(notes.end(), loaded.notes.begin(), loaded.notes.end());
+    io::AnalysisInput in = LoadAnalysisInput(o.series, path);
+    notes.insert(notes.end(), in.notes.begin(), in.notes.end());
     const double u = in.output_unit.si;
     unit_name = std::string(in.output_unit.name);
     // Earth-rate removal: the component along the input axis at the site.

@@ -35,8 +35,7 @@ Action AddPsdCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "directory for result.json and psd.csv");
   cmd->add_flag("--json", o->json, "print one JSON document on stdout");
   return [o]() {
-    const LoadedInput loaded = LoadAnalysisInput(o->series, o->series.inputs.front());
-    const io::AnalysisInput& in = loaded.input;
+    const io::AnalysisInput in = LoadAnalysisInput(o->series, o->series.inputs.front());
     reduction::drift::WelchOptions options;
     options.segment_length = o->segment;
     options.overlap = o->overlap;
@@ -74,7 +73,7 @@ Action AddPsdCommand(CLI::App& app) {
                   {"density", density},
                   {"unit", unit},
                   {"convention", spectrum.convention}};
-    doc["notes"] = loaded.notes;
+    doc["notes"] = in.notes;
     std::ostringstream csv;
     if (!o->out.empty()) {
       csv << "# " << spectrum.convention << "\nfrequency_hz,density_" << unit << "\n";
@@ -84,7 +83,7 @@ Action AddPsdCommand(CLI::App& app) {
     }
     return Emit(o->out, o->json, doc,
                 io::FiguresTable(figures) + "convention: " + spectrum.convention + "\n" +
-                    NoteLines(loaded.notes),
+                    NoteLines(in.notes),
                 "psd.csv", csv.str());
   };
 }

@@ -1,5 +1,9 @@
 #include "series_options.h"
 
+#include <unistd.h>
+
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "gyrolab/core/error.h"
@@ -39,7 +43,7 @@ void AddSeriesOptions(CLI::App* cmd, SeriesCli& o, bool several_inputs) {
       ->check(CLI::IsMember({"refuse", "ignore"}));
 }
 
-LoadedInput LoadAnalysisInput(const SeriesCli& o, const std::string& path) {
+io::SeriesReadOptions ReadOptionsOf(const SeriesCli& o) {
   io::SeriesReadOptions read;
   read.format = io::ParseSeriesFormat(o.format);
   read.column = o.column;
@@ -48,26 +52,59 @@ LoadedInput LoadAnalysisInput(const SeriesCli& o, const std::string& path) {
   if (!std::isfinite(o.scale) || o.scale == 0.0) {
     throw InputError("--scale must be a finite, non-zero number");
   }
-  const io::DataKind kind = io::ParseDataKind(o.data);
-  const io::Series series = io::ReadSeries(path, read);
-  LoadedInput loaded;
-  double rate_hz = o.rate_hz;
-  if (!series.time_s.empty()) {
-    const io::TimingReport timing = io::CheckTiming(series.time_s);
-    if (!timing.clean()) {
-      const std::string what = path + ": " + timing.Describe(series.time_s);
-      if (o.gaps == "refuse") {
-        throw InputError(what + "; repair the record, cut it at the gap, or pass --gaps ignore");
-      }
-      loaded.notes.push_back(what + " (analysed as equally spaced: --gaps ignore)");
-    }
-    if (rate_hz == 0.0 && timing.nominal_period_s > 0) rate_hz = 1.0 / timing.nominal_period_s;
+  return read;
+}
+
+io::AnalysisOptions AnalysisOptionsOf(const SeriesCli& o) {
+  io::AnalysisOptions analysis;
+  analysis.kind = io::ParseDataKind(o.data);
+  analysis.unit = o.units;
+  analysis.output_unit = o.output_units;
+  analysis.sample_rate_hz = o.rate_hz;
+  analysis.gaps = o.gaps == "ignore" ? io::GapPolicy::kIgnore : io::GapPolicy::kRefuse;
+  return analysis;
+}
+
+io::AnalysisInput LoadAnalysisInput(const SeriesCli& o, const std::string& path) {
+  const io::SeriesReadOptions read = ReadOptionsOf(o);
+  return io::LoadAnalysisInput(path, read, AnalysisOptionsOf(o));
+}
+
+void AddStreamOptions(CLI::App* cmd, StreamCli& o) {
+  cmd->add_flag("--stream", o.stream,
+                "read the file in chunks into a memory-mapped scratch file (bounded memory, "
+                "same results); default: only when the file needs more than --memory-limit");
+  cmd->add_option("--memory-limit", o.memory_limit,
+                  "stream files whose in-memory analysis would need more than this (e.g. 8G; "
+                  "default: half the physical memory)")
+      ->transform(CLI::AsSizeValue(false));
+  cmd->add_option("--scratch-dir", o.scratch_dir,
+                  "directory for the streamed path's scratch files, on a disk with ~28 bytes "
+                  "per sample free (default: $TMPDIR or /tmp); they are unlinked at creation");
+  cmd->add_option("--chunk-size", o.chunk_bytes,
+                  "bytes of file per chunk of the streamed path (default 1M)")
+      ->transform(CLI::AsSizeValue(false))
+      ->check(CLI::Range(std::size_t{64}, std::size_t{1} << 34));
+}
+
+bool ShouldStream(const StreamCli& stream, const SeriesCli& series, const std::string& path) {
+  if (stream.stream) return true;
+  std::size_t limit = stream.memory_limit;
+  if (limit == 0) {
+    const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    limit = pages > 0 && page > 0
+                ? static_cast<std::size_t>(pages) / 2 * static_cast<std::size_t>(page)
+                : std::size_t{1} << 32;
   }
-  if (rate_hz == 0.0) {
-    throw InputError(path + ": no time column, so give the sample rate with --rate-hz");
-  }
-  loaded.input = io::PrepareAnalysisInput(series, kind, o.units, rate_hz, o.output_units);
-  return loaded;
+  const std::size_t samples = io::EstimateSeriesSamples(path, ReadOptionsOf(series));
+  return samples > limit / kInMemoryBytesPerSample;
+}
+
+io::StreamOptions StreamOptionsOf(const StreamCli& o) {
+  io::StreamOptions options;
+  options.scratch_dir = o.scratch_dir;
+  options.chunk_bytes = o.chunk_bytes;
+  return options;
 }
 
 }  // namespace gyrolab::cli

@@ -1,13 +1,16 @@
 #pragma once
 // Command-line options shared by the drift-analysis commands (allan, drift, psd): which file,
 // how to read it, what the samples are. The data kind and unit are required: gyrolab never
-// guesses whether a column is rate, angle or phase.
+// guesses whether a column is rate, angle or phase. `gyrolab allan` adds the streaming options
+// (the out-of-core path for files larger than memory, io/streamed_input.h).
+#include <cstddef>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "gyrolab/io/analysis_input.h"
+#include "gyrolab/io/streamed_input.h"
 
 namespace gyrolab::cli {
 
@@ -23,10 +26,32 @@ struct SeriesCli {
 
 void AddSeriesOptions(CLI::App* cmd, SeriesCli& o, bool several_inputs);
 
-struct LoadedInput {
-  io::AnalysisInput input;
-  std::vector<std::string> notes;  // e.g. timing problems accepted under --gaps ignore
+// The library's options from the command line's (throws InputError for a bad --format,
+// --scale or --data).
+io::SeriesReadOptions ReadOptionsOf(const SeriesCli& o);
+io::AnalysisOptions AnalysisOptionsOf(const SeriesCli& o);
+
+// The in-memory path: the whole series, its rates and x in memory.
+io::AnalysisInput LoadAnalysisInput(const SeriesCli& o, const std::string& path);
+
+// --stream, --memory-limit, --scratch-dir, --chunk-size.
+struct StreamCli {
+  bool stream = false;           // always stream
+  std::size_t memory_limit = 0;  // bytes; 0 = half the physical memory
+  std::string scratch_dir;       // "" = $TMPDIR or /tmp
+  std::size_t chunk_bytes = io::kDefaultChunkBytes;
 };
-LoadedInput LoadAnalysisInput(const SeriesCli& o, const std::string& path);
+
+void AddStreamOptions(CLI::App* cmd, StreamCli& o);
+
+// Bytes the in-memory path of `gyrolab allan` needs per sample: samples and times (16), rates
+// and x (16), the prefix sums of MDEV/TDEV (12), rounded up.
+inline constexpr std::size_t kInMemoryBytesPerSample = 48;
+
+// True when `path` goes through the streamed path: --stream, or an in-memory footprint
+// (EstimateSeriesSamples × kInMemoryBytesPerSample) above the memory limit.
+bool ShouldStream(const StreamCli& stream, const SeriesCli& series, const std::string& path);
+
+io::StreamOptions StreamOptionsOf(const StreamCli& o);
 
 }  // namespace gyrolab::cli

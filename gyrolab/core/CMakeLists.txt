@@ -1,1 +1,1 @@
-gyrolab_module(NAME core EXTERNAL Eigen3::Eigen SYSTEM_INCLUDES ${PCG_INCLUDE_DIR})
+gyrolab_module(NAME core EXTERNAL Eigen3::Eigen Threads::Threads SYSTEM_INCLUDES ${PCG_INCLUDE_DIR})

@@ -1,6 +1,8 @@
 #include "gyrolab/io/analysis_input.h"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -68,18 +70,11 @@ units::NamedUnit Unit(const std::string& name, UnitQuantity quantity, const char
   return *unit;
 }
 
-// Neumaier-compensated running sum: x_0 = 0, x_{k+1} = x_k + a_k.
-std::vector<double> CumulativeSum(const std::vector<double>& a, double factor) {
-  std::vector<double> x(a.size() + 1, 0.0);
-  double sum = 0.0, c = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    const double v = a[k] * factor;
-    const double t = sum + v;
-    c += std::fabs(sum) >= std::fabs(v) ? (sum - t) + v : (v - t) + sum;
-    sum = t;
-    x[k + 1] = sum + c;
+void CheckSampleRate(double sample_rate_hz) {
+  if (!(sample_rate_hz > 0) || !std::isfinite(sample_rate_hz)) {
+    throw InputError(fmt::format("--rate-hz {}: the sample rate must be a positive number of Hz",
+                                 sample_rate_hz));
   }
-  return x;
 }
 
 }  // namespace
@@ -97,25 +92,15 @@ DataKind ParseDataKind(const std::string& name) {
                    "velocity-increment, phase, frequency");
 }
 
-AnalysisInput PrepareAnalysisInput(const Series& series, DataKind kind, const std::string& unit,
-                                   double sample_rate_hz, const std::string& output_unit) {
-  if (!(sample_rate_hz > 0) || !std::isfinite(sample_rate_hz)) {
-    throw InputError(fmt::format("--rate-hz {}: the sample rate must be a positive number of Hz",
-                                 sample_rate_hz));
-  }
+AnalysisUnits ResolveAnalysisUnits(DataKind kind, const std::string& unit,
+                                   const std::string& output_unit) {
   if (unit.empty()) {
     throw InputError("--units is required: declare the unit of the samples (one of " +
                      fmt::format("{}", fmt::join(units::UnitNames(InputQuantity(kind)), ", ")) +
                      ")");
   }
-  if (series.values.size() < 2) {
-    throw InputError(series.source + ": " + std::to_string(series.values.size()) +
-                     " sample(s); an analysis needs at least 2");
-  }
-  AnalysisInput in;
-  in.kind = kind;
-  in.tau0_s = 1.0 / sample_rate_hz;
-  const units::NamedUnit input = Unit(unit, InputQuantity(kind), "--units");
+  AnalysisUnits u;
+  u.input = Unit(unit, InputQuantity(kind), "--units");
   // Output units: named, or the defaults of the header.
   std::string out_name = output_unit;
   if (out_name.empty()) {
@@ -137,31 +122,120 @@ AnalysisInput PrepareAnalysisInput(const Series& series, DataKind kind, const st
         break;
     }
   }
-  in.output_unit = Unit(out_name, RateQuantity(kind), "--output-units");
+  u.output = Unit(out_name, RateQuantity(kind), "--output-units");
   const UnitQuantity integrated = IntegratedQuantity(kind);
-  in.integrated_unit = *units::FindUnit(integrated == UnitQuantity::kAngle      ? "deg"
-                                        : integrated == UnitQuantity::kVelocity ? "m/s"
-                                                                                : "s");
+  u.integrated = *units::FindUnit(integrated == UnitQuantity::kAngle      ? "deg"
+                                  : integrated == UnitQuantity::kVelocity ? "m/s"
+                                                                          : "s");
+  return u;
+}
+
+double ResolveSampleRate(double given_hz, const TimingReport* timing, const std::string& source) {
+  double rate_hz = given_hz;
+  if (rate_hz == 0.0 && timing != nullptr && timing->nominal_period_s > 0) {
+    rate_hz = 1.0 / timing->nominal_period_s;
+  }
+  if (rate_hz == 0.0) {
+    throw InputError(source + ": no time column, so give the sample rate with --rate-hz");
+  }
+  CheckSampleRate(rate_hz);
+  return rate_hz;
+}
+
+std::string ApplyGapPolicy(const TimingReport& timing, std::span<const double> time_s,
+                           GapPolicy policy, const std::string& source) {
+  if (timing.clean()) return "";
+  const std::string what = source + ": " + timing.Describe(time_s);
+  if (policy == GapPolicy::kRefuse) {
+    throw InputError(what + "; repair the record, cut it at the gap, or pass --gaps ignore");
+  }
+  return what + " (analysed as equally spaced: --gaps ignore)";
+}
+
+AnalysisInput LoadAnalysisInput(const std::string& path, const SeriesReadOptions& read,
+                                const AnalysisOptions& options) {
+  // What can be checked before reading: units, a given sample rate.
+  ResolveAnalysisUnits(options.kind, options.unit, options.output_unit);
+  if (options.sample_rate_hz != 0.0) ResolveSampleRate(options.sample_rate_hz, nullptr, path);
+  const Series series = ReadSeries(path, read);
+  std::vector<std::string> notes;
+  std::optional<TimingReport> timing;
+  if (!series.time_s.empty()) {
+    timing = CheckTiming(series.time_s);
+    if (auto note = ApplyGapPolicy(*timing, series.time_s, options.gaps, path); !note.empty()) {
+      notes.push_back(std::move(note));
+    }
+  }
+  const double rate_hz =
+      ResolveSampleRate(options.sample_rate_hz, timing ? &*timing : nullptr, path);
+  AnalysisInput in =
+      PrepareAnalysisInput(series, options.kind, options.unit, rate_hz, options.output_unit);
+  in.notes = std::move(notes);
+  return in;
+}
+
+PhaseIntegrator::PhaseIntegrator(DataKind kind, double input_si, double tau0_s)
+    : integrates_(kind != DataKind::kAngle && kind != DataKind::kPhase),
+      rate_type_(kind == DataKind::kRate || kind == DataKind::kSpecificForce ||
+                 kind == DataKind::kFrequency),
+      si_(input_si),
+      tau0_s_(tau0_s) {}
+
+void PhaseIntegrator::Convert(std::span<double> v) {
+  if (!integrates_) {
+    for (double& x : v) x *= si_;
+    return;
+  }
+  // Neumaier-compensated running sum: x_{k+1} = x_k + a_k with the rounding error of every
+  // add carried, so x keeps its digits over 1e9 samples.
+  double sum = sum_, c = compensation_;
+  for (double& x : v) {
+    const double a = rate_type_ ? (x * si_) * tau0_s_ : x * si_;
+    const double t = sum + a;
+    c += std::fabs(sum) >= std::fabs(a) ? (sum - t) + a : (a - t) + sum;
+    sum = t;
+    x = sum + c;
+  }
+  sum_ = sum;
+  compensation_ = c;
+}
+
+AnalysisInput PrepareAnalysisInput(const Series& series, DataKind kind, const std::string& unit,
+                                   double sample_rate_hz, const std::string& output_unit) {
+  CheckSampleRate(sample_rate_hz);
+  const AnalysisUnits u = ResolveAnalysisUnits(kind, unit, output_unit);
+  if (series.values.size() < 2) {
+    throw InputError(series.source + ": " + std::to_string(series.values.size()) +
+                     " sample(s); an analysis needs at least 2");
+  }
+  AnalysisInput in;
+  in.kind = kind;
+  in.tau0_s = 1.0 / sample_rate_hz;
+  in.output_unit = u.output;
+  in.integrated_unit = u.integrated;
+  const double si = u.input.si;
   const double tau0 = in.tau0_s;
   const std::vector<double>& v = series.values;
+  // x through the integrator the streamed path uses.
+  PhaseIntegrator integrator(kind, si, tau0);
+  const std::size_t lead = integrator.leading_zero() ? 1 : 0;
+  in.phase.resize(v.size() + lead);
+  std::copy(v.begin(), v.end(), in.phase.begin() + static_cast<long>(lead));
+  integrator.Convert(std::span<double>(in.phase).subspan(lead));
   switch (kind) {
     case DataKind::kRate:
     case DataKind::kSpecificForce:
     case DataKind::kFrequency:
       in.rate.resize(v.size());
-      for (std::size_t k = 0; k < v.size(); ++k) in.rate[k] = v[k] * input.si;
-      in.phase = CumulativeSum(in.rate, tau0);
+      for (std::size_t k = 0; k < v.size(); ++k) in.rate[k] = v[k] * si;
       break;
     case DataKind::kIncrement:
     case DataKind::kVelocityIncrement:
       in.rate.resize(v.size());
-      for (std::size_t k = 0; k < v.size(); ++k) in.rate[k] = v[k] * input.si / tau0;
-      in.phase = CumulativeSum(v, input.si);
+      for (std::size_t k = 0; k < v.size(); ++k) in.rate[k] = v[k] * si / tau0;
       break;
     case DataKind::kAngle:
     case DataKind::kPhase:
-      in.phase.resize(v.size());
-      for (std::size_t k = 0; k < v.size(); ++k) in.phase[k] = v[k] * input.si;
       in.rate.resize(v.size() - 1);
       for (std::size_t k = 0; k + 1 < v.size(); ++k) {
         in.rate[k] = (in.phase[k + 1] - in.phase[k]) / tau0;

@@ -1,11 +1,16 @@
 #include "gyrolab/io/series_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
 #include <bit>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 
 #include <fast_float/fast_float.h>
 #include <fmt/format.h>
@@ -17,17 +22,36 @@
 namespace gyrolab::io {
 namespace {
 
-std::string ReadWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file; check the path and permissions");
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  in.seekg(0, std::ios::beg);
-  std::string buffer(static_cast<std::size_t>(std::max<std::streamoff>(size, 0)), '\0');
-  in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-  if (!in) throw InputError(path + ": the file could not be read completely");
-  return buffer;
-}
+// A file opened for reading, closed at scope exit.
+class InputFile {
+ public:
+  explicit InputFile(const std::string& path) : path_(path), fd_(open(path.c_str(), O_RDONLY)) {
+    struct stat info {};
+    if (fd_ < 0 || fstat(fd_, &info) != 0 || S_ISDIR(info.st_mode)) {
+      throw InputError(path + ": cannot open the file; check the path and permissions");
+    }
+    size_ = static_cast<std::size_t>(info.st_size);
+  }
+  ~InputFile() {
+    if (fd_ >= 0) close(fd_);
+  }
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
+  std::size_t size() const { return size_; }
+  // Reads up to `bytes`; 0 at the end of the file.
+  std::size_t Read(char* data, std::size_t bytes) {
+    while (true) {
+      const ssize_t n = read(fd_, data, bytes);
+      if (n >= 0) return static_cast<std::size_t>(n);
+      if (errno != EINTR) throw InputError(path_ + ": the file could not be read completely");
+    }
+  }
+
+ private:
+  std::string path_;
+  int fd_;
+  std::size_t size_ = 0;
+};
 
 std::string_view Trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) {
@@ -132,34 +156,382 @@ int FindColumn(const std::vector<std::string>& names, std::size_t columns,
   return -1;
 }
 
-template <class T>
-Series ReadBinary(const std::string& path, double scale) {
-  const std::string bytes = ReadWholeFile(path);
-  if (bytes.size() % sizeof(T) != 0) {
-    throw InputError(
-        fmt::format("{}: {} bytes is not a whole number of {}-byte samples; check "
-                    "--format (f64, f32, i32)",
-                    path, bytes.size(), sizeof(T)));
+// The text format's state machine over lines: header and column detection on the first
+// non-comment row, then one value (and time) per data row. Fed whole lines in any number of
+// pieces (the last piece may end without a newline); line numbers run on across pieces.
+class TextParser {
+ public:
+  // `reserve_for_bytes` > 0: the input's total size, to reserve the sample vectors for all of it
+  // at the first data row (the in-memory readers); 0 for chunk-sized vectors.
+  TextParser(std::string source, const SeriesReadOptions& options, std::size_t reserve_for_bytes)
+      : source_(std::move(source)), options_(options), reserve_for_bytes_(reserve_for_bytes) {}
+
+  // Appends the samples of the lines of `text` to values and times.
+  void Parse(std::string_view text, std::vector<double>& values, std::vector<double>& times);
+  // At the end of the input: throws when it held no sample.
+  void Finish() const {
+    if (samples_ == 0) {
+      throw InputError(source_ +
+                       ": no samples (the file is empty or holds only comments and a "
+                       "header)");
+    }
   }
+  const std::string& column() const { return column_; }
+
+ private:
+  // The first non-comment row: delimiter, header, columns. True when it is a header row.
+  bool Configure(std::string_view line);
+  // A row the fast path refused: the exact message of what is wrong (or, if nothing is, the
+  // row's samples).
+  void SlowRow(std::string_view line, std::vector<double>& values, std::vector<double>& times);
+
+  std::string source_;
+  SeriesReadOptions options_;
+  std::size_t reserve_for_bytes_;
+  std::vector<std::string_view> cells_;
+  std::vector<std::string> names_;
+  std::string column_;
+  std::size_t columns_ = 0;
+  int value_column_ = -1, time_column_ = -1;
+  bool comma_ = false, configured_ = false;
+  std::size_t line_number_ = 0;
+  std::size_t consumed_ = 0;  // bytes of the input before the current piece
+  std::size_t samples_ = 0;
+};
+
+bool TextParser::Configure(std::string_view line) {
+  comma_ = line.find(',') != std::string_view::npos;
+  SplitCells(line, comma_, cells_);
+  columns_ = cells_.size();
+  bool numeric = true;
+  double unused;
+  for (auto c : cells_) numeric = numeric && ParseNumber(c, unused);
+  if (!numeric) {
+    for (auto c : cells_) names_.emplace_back(c);
+  }
+  const auto is_time = [](const std::string& n) {
+    return n == "time_s" || n == "time" || n == "t";
+  };
+  const auto listing = [&] {
+    return names_.empty() ? std::to_string(columns_) + " unnamed"
+                          : fmt::format("{}", fmt::join(names_, ", "));
+  };
+  if (!options_.time_column.empty()) {
+    time_column_ = FindColumn(names_, columns_, options_.time_column);
+    if (time_column_ < 0) {
+      throw InputError(fmt::format("{}:{}: no time column '{}' (columns: {})", source_,
+                                   line_number_, options_.time_column, listing()));
+    }
+  } else {
+    for (std::size_t i = 0; i < names_.size(); ++i) {
+      if (is_time(names_[i])) time_column_ = static_cast<int>(i);
+    }
+  }
+  if (!options_.column.empty()) {
+    value_column_ = FindColumn(names_, columns_, options_.column);
+    if (value_column_ < 0) {
+      throw InputError(fmt::format(
+          "{}:{}: no column '{}' (columns: {}); name one with --column NAME or a 1-based "
+          "index",
+          source_, line_number_, options_.column, listing()));
+    }
+  } else if (columns_ == 1) {
+    value_column_ = 0;
+  } else if (columns_ == 2 && time_column_ == 0) {
+    value_column_ = 1;  // a header "time_s, <data>": the data column
+  } else {
+    throw InputError(fmt::format(
+        "{}:{}: {} columns and none chosen; name the data column with --column NAME or a "
+        "1-based index",
+        source_, line_number_, columns_));
+  }
+  column_ = names_.empty() ? std::to_string(value_column_ + 1)
+                           : names_[static_cast<std::size_t>(value_column_)];
+  configured_ = true;
+  return !numeric;
+}
+
+void TextParser::Parse(std::string_view text, std::vector<double>& values,
+                       std::vector<double>& times) {
+  // The row layout and counters in locals for the hot loop (members are reloaded after every
+  // push_back otherwise); written back before anything that reads them.
+  bool comma = comma_;
+  std::size_t columns = columns_;
+  int value_column = value_column_, time_column = time_column_;
+  const double scale = options_.scale;
+  std::size_t line_number = line_number_, samples = samples_;
+  std::size_t offset = 0;
+  while (offset < text.size()) {
+    const char* begin = text.data() + offset;
+    const void* newline = std::memchr(begin, '\n', text.size() - offset);
+    const std::size_t length =
+        newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - begin)
+                : text.size() - offset;
+    const std::string_view line(begin, length);
+    const std::size_t line_start = consumed_ + offset;
+    offset += length + 1;
+    ++line_number;
+    if (IsComment(line)) continue;
+    if (!configured_) {
+      line_number_ = line_number;
+      const bool header = Configure(line);
+      comma = comma_;
+      columns = columns_;
+      value_column = value_column_;
+      time_column = time_column_;
+      if (header) continue;
+    }
+    if (samples == 0 && reserve_for_bytes_ > 0) {
+      // Reserve for the rest of the input from the first data row's length (+25 %): one
+      // allocation instead of log₂(n) reallocations and copies.
+      const std::size_t expected = (std::max(reserve_for_bytes_, line_start) - line_start) /
+                                       std::max<std::size_t>(length + 1, 2) * 5 / 4 +
+                                   16;
+      values.reserve(expected);
+      AdviseHugePages(values.data(), expected * sizeof(double));
+      if (time_column >= 0) {
+        times.reserve(expected);
+        AdviseHugePages(times.data(), expected * sizeof(double));
+      }
+    }
+    ++samples;
+    double value = 0, time = 0;
+    if (FastRow(line, comma, columns, value_column, time_column, value, time)) {
+      values.push_back(value * scale);
+      if (time_column >= 0) times.push_back(time);
+      continue;
+    }
+    line_number_ = line_number;
+    SlowRow(line, values, times);
+  }
+  line_number_ = line_number;
+  samples_ = samples;
+  consumed_ += text.size();
+}
+
+void TextParser::SlowRow(std::string_view line, std::vector<double>& values,
+                         std::vector<double>& times) {
+  SplitCells(line, comma_, cells_);
+  if (cells_.size() != columns_) {
+    throw InputError(fmt::format("{}:{}: {} cells where the file has {} columns", source_,
+                                 line_number_, cells_.size(), columns_));
+  }
+  double value;
+  const auto cell = cells_[static_cast<std::size_t>(value_column_)];
+  if (!ParseNumber(cell, value)) {
+    throw InputError(fmt::format("{}:{}: column '{}' holds '{}', which is not a number", source_,
+                                 line_number_, column_, cell));
+  }
+  if (!std::isfinite(value)) {
+    throw InputError(
+        fmt::format("{}:{}: column '{}' holds {}; samples must be finite (cut or "
+                    "repair the record)",
+                    source_, line_number_, column_, cell));
+  }
+  values.push_back(value * options_.scale);
+  if (time_column_ >= 0) {
+    double t;
+    const auto tcell = cells_[static_cast<std::size_t>(time_column_)];
+    if (!ParseNumber(tcell, t) || !std::isfinite(t)) {
+      throw InputError(
+          fmt::format("{}:{}: time '{}' is not a finite number", source_, line_number_, tcell));
+    }
+    times.push_back(t);
+  }
+}
+
+// Raw little-endian samples of type T × scale into out; InputError at a non-finite one.
+template <class T>
+void ConvertRaw(const char* bytes, std::size_t count, double scale, std::size_t first,
+                const std::string& path, double* out) {
   static_assert(std::endian::native == std::endian::little, "raw formats are little-endian");
-  Series s;
-  s.source = path;
-  s.column = "raw";
-  s.values.resize(bytes.size() / sizeof(T));
-  for (std::size_t i = 0; i < s.values.size(); ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     T v;
-    std::memcpy(&v, bytes.data() + i * sizeof(T), sizeof(T));
+    std::memcpy(&v, bytes + i * sizeof(T), sizeof(T));
     const double x = static_cast<double>(v) * scale;
     if (!std::isfinite(x)) {
       throw InputError(
-          fmt::format("{}: sample {} is not finite; repair or cut the record", path, i));
+          fmt::format("{}: sample {} is not finite; repair or cut the record", path, first + i));
     }
-    s.values[i] = x;
+    out[i] = x;
   }
-  return s;
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Chunked reading: one source per format
+
+// Appends at least one sample per Read, false at the end of the input.
+struct SeriesChunkReader::Source {
+  virtual ~Source() = default;
+  virtual bool Read(std::vector<double>& values, std::vector<double>& times) = 0;
+  // The number of samples when the format tells it before reading (raw, HDF5), else 0.
+  virtual std::size_t known_samples() const { return 0; }
+  std::string column;
+};
+
+namespace {
+
+class TextSource final : public SeriesChunkReader::Source {
+ public:
+  TextSource(const std::string& path, const SeriesReadOptions& options, std::size_t chunk_bytes,
+             bool reserve_all)
+      : file_(path),
+        parser_(path, options, reserve_all ? file_.size() : 0),
+        buffer_(std::max<std::size_t>(chunk_bytes, 64)) {}
+
+  bool Read(std::vector<double>& values, std::vector<double>& times) override {
+    const std::size_t before = values.size();
+    while (values.size() == before) {
+      if (done_) return false;
+      const std::size_t n = file_.Read(buffer_.data() + carry_, buffer_.size() - carry_);
+      if (n == 0) {
+        // End of file: the last line, without its newline.
+        parser_.Parse(std::string_view(buffer_.data(), carry_), values, times);
+        carry_ = 0;
+        done_ = true;
+        parser_.Finish();
+        column = parser_.column();
+        return values.size() > before;
+      }
+      const std::size_t filled = carry_ + n;
+      const void* last = memrchr(buffer_.data(), '\n', filled);
+      if (last == nullptr) {
+        // No complete line yet: keep reading, in a larger buffer when this one is full.
+        carry_ = filled;
+        if (carry_ == buffer_.size()) buffer_.resize(2 * buffer_.size());
+        continue;
+      }
+      // Whole lines to the parser; the partial last line moves to the front.
+      const auto lines =
+          static_cast<std::size_t>(static_cast<const char*>(last) - buffer_.data()) + 1;
+      parser_.Parse(std::string_view(buffer_.data(), lines), values, times);
+      column = parser_.column();
+      carry_ = filled - lines;
+      std::memmove(buffer_.data(), buffer_.data() + lines, carry_);
+    }
+    return true;
+  }
+
+ private:
+  InputFile file_;
+  TextParser parser_;
+  std::vector<char> buffer_;
+  std::size_t carry_ = 0;
+  bool done_ = false;
+};
+
+template <class T>
+class RawSource final : public SeriesChunkReader::Source {
+ public:
+  RawSource(const std::string& path, const SeriesReadOptions& options, std::size_t chunk_bytes)
+      : path_(path),
+        file_(path),
+        scale_(options.scale),
+        buffer_(std::max<std::size_t>(chunk_bytes / sizeof(T), 1) * sizeof(T)) {
+    column = "raw";
+    if (file_.size() % sizeof(T) != 0) {
+      throw InputError(
+          fmt::format("{}: {} bytes is not a whole number of {}-byte samples; check "
+                      "--format (f64, f32, i32)",
+                      path, file_.size(), sizeof(T)));
+    }
+  }
+
+  std::size_t known_samples() const override { return file_.size() / sizeof(T); }
+
+  bool Read(std::vector<double>& values, std::vector<double>&) override {
+    std::size_t filled = 0;
+    while (filled < buffer_.size()) {
+      const std::size_t n = file_.Read(buffer_.data() + filled, buffer_.size() - filled);
+      if (n == 0) break;
+      filled += n;
+    }
+    if (filled % sizeof(T) != 0) {
+      throw InputError(path_ + ": the file could not be read completely");
+    }
+    const std::size_t count = filled / sizeof(T);
+    if (count == 0) return false;
+    const std::size_t at = values.size();
+    values.resize(at + count);
+    ConvertRaw<T>(buffer_.data(), count, scale_, read_, path_, values.data() + at);
+    read_ += count;
+    return true;
+  }
+
+ private:
+  std::string path_;
+  InputFile file_;
+  double scale_;
+  std::vector<char> buffer_;
+  std::size_t read_ = 0;
+};
+
+class Hdf5Source final : public SeriesChunkReader::Source {
+ public:
+  Hdf5Source(const std::string& path, const SeriesReadOptions& options, std::size_t chunk_bytes)
+      : data_(path, options.column),
+        scale_(options.scale),
+        chunk_(std::max<std::size_t>(chunk_bytes / sizeof(double), 1)) {
+    column = options.column;
+  }
+
+  std::size_t known_samples() const override { return data_.size(); }
+
+  bool Read(std::vector<double>& values, std::vector<double>&) override {
+    const std::size_t count = std::min(chunk_, data_.size() - read_);
+    if (count == 0) return false;
+    const std::size_t at = values.size();
+    values.resize(at + count);
+    data_.Read(read_, count, scale_, values.data() + at);
+    read_ += count;
+    return true;
+  }
+
+ private:
+  Hdf5SeriesDataset data_;
+  double scale_;
+  std::size_t chunk_;
+  std::size_t read_ = 0;
+};
+
+std::unique_ptr<SeriesChunkReader::Source> MakeSource(const std::string& path,
+                                                      const SeriesReadOptions& options,
+                                                      std::size_t chunk_bytes, bool reserve_all) {
+  switch (options.format) {
+    case SeriesFormat::kText:
+      return std::make_unique<TextSource>(path, options, chunk_bytes, reserve_all);
+    case SeriesFormat::kFloat64:
+      return std::make_unique<RawSource<double>>(path, options, chunk_bytes);
+    case SeriesFormat::kFloat32:
+      return std::make_unique<RawSource<float>>(path, options, chunk_bytes);
+    case SeriesFormat::kInt32:
+      return std::make_unique<RawSource<std::int32_t>>(path, options, chunk_bytes);
+    case SeriesFormat::kHdf5:
+      return std::make_unique<Hdf5Source>(path, options, chunk_bytes);
+  }
+  throw InputError(path + ": unknown format");
+}
+
+}  // namespace
+
+SeriesChunkReader::SeriesChunkReader(const std::string& path, const SeriesReadOptions& options,
+                                     std::size_t chunk_bytes)
+    : source_(MakeSource(path, options, chunk_bytes, false)) {}
+
+SeriesChunkReader::~SeriesChunkReader() = default;
+
+bool SeriesChunkReader::Next() {
+  first_sample_ += values_.size();
+  values_.clear();
+  time_s_.clear();
+  return source_->Read(values_, time_s_);
+}
+
+const std::string& SeriesChunkReader::column() const { return source_->column; }
+
+// ---------------------------------------------------------------------------------------------
 
 SeriesFormat ParseSeriesFormat(const std::string& name) {
   if (name == "text") return SeriesFormat::kText;
@@ -174,180 +546,121 @@ Series ParseTextSeries(const std::string& text, const std::string& source,
                        const SeriesReadOptions& options) {
   Series s;
   s.source = source;
-  std::vector<std::string_view> cells;
-  std::vector<std::string> names;
-  std::size_t columns = 0;
-  int value_column = -1, time_column = -1;
-  bool comma = false, configured = false;
-  std::size_t line_number = 0, offset = 0;
-  while (offset < text.size()) {
-    const char* begin = text.data() + offset;
-    const void* newline = std::memchr(begin, '\n', text.size() - offset);
-    const std::size_t length =
-        newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - begin)
-                : text.size() - offset;
-    const std::string_view line(begin, length);
-    offset += length + 1;
-    ++line_number;
-    if (IsComment(line)) continue;
-    if (!configured) {
-      // First non-comment row: delimiter, header, columns.
-      comma = line.find(',') != std::string_view::npos;
-      SplitCells(line, comma, cells);
-      columns = cells.size();
-      bool numeric = true;
-      double unused;
-      for (auto c : cells) numeric = numeric && ParseNumber(c, unused);
-      if (!numeric) {
-        for (auto c : cells) names.emplace_back(c);
-      }
-      const auto is_time = [](const std::string& n) {
-        return n == "time_s" || n == "time" || n == "t";
-      };
-      if (!options.time_column.empty()) {
-        time_column = FindColumn(names, columns, options.time_column);
-        if (time_column < 0) {
-          throw InputError(fmt::format("{}:{}: no time column '{}' (columns: {})", source,
-                                       line_number, options.time_column,
-                                       names.empty() ? std::to_string(columns) + " unnamed"
-                                                     : fmt::format("{}", fmt::join(names, ", "))));
-        }
-      } else {
-        for (std::size_t i = 0; i < names.size(); ++i) {
-          if (is_time(names[i])) time_column = static_cast<int>(i);
-        }
-      }
-      if (!options.column.empty()) {
-        value_column = FindColumn(names, columns, options.column);
-        if (value_column < 0) {
-          throw InputError(fmt::format(
-              "{}:{}: no column '{}' (columns: {}); name one with --column NAME or a 1-based "
-              "index",
-              source, line_number, options.column,
-              names.empty() ? std::to_string(columns) + " unnamed"
-                            : fmt::format("{}", fmt::join(names, ", "))));
-        }
-      } else if (columns == 1) {
-        value_column = 0;
-      } else if (columns == 2 && time_column == 0) {
-        value_column = 1;  // a header "time_s, <data>": the data column
-      } else {
-        throw InputError(fmt::format(
-            "{}:{}: {} columns and none chosen; name the data column with --column NAME or a "
-            "1-based index",
-            source, line_number, columns));
-      }
-      s.column = names.empty() ? std::to_string(value_column + 1)
-                               : names[static_cast<std::size_t>(value_column)];
-      configured = true;
-      if (!numeric) continue;
-    }
-    if (s.values.empty()) {
-      // Reserve for the rest of the file from the first data row's length (+25 %): one
-      // allocation instead of log₂(n) reallocations and copies.
-      const std::size_t expected =
-          (text.size() - offset + length + 1) / std::max<std::size_t>(length + 1, 2) * 5 / 4 + 16;
-      s.values.reserve(expected);
-      AdviseHugePages(s.values.data(), expected * sizeof(double));
-      if (time_column >= 0) {
-        s.time_s.reserve(expected);
-        AdviseHugePages(s.time_s.data(), expected * sizeof(double));
-      }
-    }
-    {
-      double value = 0, time = 0;
-      if (FastRow(line, comma, columns, value_column, time_column, value, time)) {
-        s.values.push_back(value * options.scale);
-        if (time_column >= 0) s.time_s.push_back(time);
-        continue;
-      }
-    }
-    // Something is off in this row: find it and say exactly what.
-    SplitCells(line, comma, cells);
-    if (cells.size() != columns) {
-      throw InputError(fmt::format("{}:{}: {} cells where the file has {} columns", source,
-                                   line_number, cells.size(), columns));
-    }
-    double value;
-    const auto cell = cells[static_cast<std::size_t>(value_column)];
-    if (!ParseNumber(cell, value)) {
-      throw InputError(fmt::format("{}:{}: column '{}' holds '{}', which is not a number", source,
-                                   line_number, s.column, cell));
-    }
-    if (!std::isfinite(value)) {
-      throw InputError(
-          fmt::format("{}:{}: column '{}' holds {}; samples must be finite (cut or "
-                      "repair the record)",
-                      source, line_number, s.column, cell));
-    }
-    s.values.push_back(value * options.scale);
-    if (time_column >= 0) {
-      double t;
-      const auto tcell = cells[static_cast<std::size_t>(time_column)];
-      if (!ParseNumber(tcell, t) || !std::isfinite(t)) {
-        throw InputError(
-            fmt::format("{}:{}: time '{}' is not a finite number", source, line_number, tcell));
-      }
-      s.time_s.push_back(t);
-    }
-  }
-  if (s.values.empty()) {
-    throw InputError(source +
-                     ": no samples (the file is empty or holds only comments and a "
-                     "header)");
-  }
+  TextParser parser(source, options, text.size());
+  parser.Parse(text, s.values, s.time_s);
+  parser.Finish();
+  s.column = parser.column();
   return s;
 }
 
 Series ReadSeries(const std::string& path, const SeriesReadOptions& options) {
-  switch (options.format) {
-    case SeriesFormat::kText:
-      return ParseTextSeries(ReadWholeFile(path), path, options);
-    case SeriesFormat::kFloat64:
-      return ReadBinary<double>(path, options.scale);
-    case SeriesFormat::kFloat32:
-      return ReadBinary<float>(path, options.scale);
-    case SeriesFormat::kInt32:
-      return ReadBinary<std::int32_t>(path, options.scale);
-    case SeriesFormat::kHdf5:
-      return ReadHdf5Series(path, options.column, options.scale);
+  // The chunked source with every chunk appended (raw and HDF5: reserved exactly; text: from
+  // the first data row's length and the file size).
+  Series s;
+  s.source = path;
+  const auto source = MakeSource(path, options, kDefaultChunkBytes, true);
+  if (const std::size_t n = source->known_samples(); n > 0) {
+    s.values.reserve(n);
+    AdviseHugePages(s.values.data(), n * sizeof(double));
   }
-  throw InputError(path + ": unknown format");
+  while (source->Read(s.values, s.time_s)) {
+  }
+  s.column = source->column;
+  return s;
 }
 
-TimingReport CheckTiming(const std::vector<double>& time_s) {
+std::size_t EstimateSeriesSamples(const std::string& path, const SeriesReadOptions& options) {
+  if (options.format != SeriesFormat::kText) {
+    return MakeSource(path, options, kDefaultChunkBytes, false)->known_samples();
+  }
+  // Text: the lines of the first chunk give the mean line length.
+  InputFile file(path);
+  std::vector<char> head(std::min(file.size(), kDefaultChunkBytes));
+  std::size_t filled = 0;
+  while (filled < head.size()) {
+    const std::size_t n = file.Read(head.data() + filled, head.size() - filled);
+    if (n == 0) break;
+    filled += n;
+  }
+  const auto lines = static_cast<std::size_t>(
+      std::count(head.begin(), head.begin() + static_cast<long>(filled), '\n'));
+  if (filled == file.size()) return lines + 1;
+  return lines == 0 ? 1 : file.size() / std::max<std::size_t>(filled / lines, 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Timing
+
+namespace {
+
+// Order-preserving key of a double: unsigned comparison of keys is the numeric order
+// (−0 just below +0).
+std::uint64_t OrderKey(double v) {
+  const auto bits = std::bit_cast<std::uint64_t>(v);
+  constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+  return (bits & kSign) != 0 ? ~bits : bits | kSign;
+}
+
+double FromOrderKey(std::uint64_t key) {
+  constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+  return std::bit_cast<double>((key & kSign) != 0 ? key & ~kSign : ~key);
+}
+
+// The step t[i] − t[i−1] of rank `rank` (0-based, in ascending order) among i = 1..n−1: radix
+// selection, 16 bits of the order key per counting pass, most significant first.
+double StepOfRank(std::span<const double> t, std::size_t rank) {
+  std::vector<std::size_t> counts(std::size_t{1} << 16);
+  std::uint64_t prefix = 0;  // the key's digits chosen so far
+  for (int shift = 48; shift >= 0; shift -= 16) {
+    std::fill(counts.begin(), counts.end(), 0);
+    const std::uint64_t chosen = shift == 48 ? 0 : ~std::uint64_t{0} << (shift + 16);
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      const std::uint64_t key = OrderKey(t[i] - t[i - 1]);
+      if ((key & chosen) == prefix) ++counts[(key >> shift) & 0xFFFF];
+    }
+    std::size_t digit = 0;
+    while (rank >= counts[digit]) rank -= counts[digit++];
+    prefix |= static_cast<std::uint64_t>(digit) << shift;
+  }
+  return FromOrderKey(prefix);
+}
+
+}  // namespace
+
+TimingReport CheckTiming(std::span<const double> time_s) {
   TimingReport r;
   if (time_s.size() < 2) return r;
-  std::vector<double> steps;
-  steps.reserve(time_s.size() - 1);
-  for (std::size_t i = 1; i < time_s.size(); ++i) steps.push_back(time_s[i] - time_s[i - 1]);
-  std::vector<double> sorted = steps;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
-                   sorted.end());
-  r.nominal_period_s = sorted[sorted.size() / 2];
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    if (steps[i] < 0) {
-      r.non_monotonic.push_back(i + 1);
-    } else if (steps[i] == 0) {
-      r.duplicates.push_back(i + 1);
-    } else if (steps[i] > 1.5 * r.nominal_period_s) {
-      r.gaps.push_back(i + 1);
+  // The median of the n − 1 steps: the element of rank (n − 1)/2 ("+0" for a zero median).
+  r.nominal_period_s = StepOfRank(time_s, (time_s.size() - 1) / 2) + 0.0;
+  auto note = [](std::vector<std::size_t>& where, std::size_t& count, std::size_t i) {
+    if (count++ < TimingReport::kMaxListed) where.push_back(i);
+  };
+  const double gap = 1.5 * r.nominal_period_s;
+  for (std::size_t i = 1; i < time_s.size(); ++i) {
+    const double step = time_s[i] - time_s[i - 1];
+    if (step < 0) {
+      note(r.non_monotonic, r.non_monotonic_count, i);
+    } else if (step == 0) {
+      note(r.duplicates, r.duplicate_count, i);
+    } else if (step > gap) {
+      note(r.gaps, r.gap_count, i);
     }
   }
   return r;
 }
 
-std::string TimingReport::Describe(const std::vector<double>& time_s) const {
+std::string TimingReport::Describe(std::span<const double> time_s) const {
   std::string out;
-  auto list = [&](const char* what, const std::vector<std::size_t>& where) {
-    if (where.empty()) return;
-    out += fmt::format("{}{} {} (first at sample {}, t = {} s)", out.empty() ? "" : "; ",
-                       where.size(), what, where.front(), time_s[where.front()]);
+  auto list = [&](const std::string& what, const std::vector<std::size_t>& where,
+                  std::size_t count) {
+    if (count == 0) return;
+    out += fmt::format("{}{} {} (first at sample {}, t = {} s)", out.empty() ? "" : "; ", count,
+                       what, where.front(), time_s[where.front()]);
   };
-  list("time step(s) backwards", non_monotonic);
-  list("duplicated time(s)", duplicates);
-  list(fmt::format("gap(s) longer than 1.5 × the {} s sample period", nominal_period_s).c_str(),
-       gaps);
+  list("time step(s) backwards", non_monotonic, non_monotonic_count);
+  list("duplicated time(s)", duplicates, duplicate_count);
+  list(fmt::format("gap(s) longer than 1.5 × the {} s sample period", nominal_period_s), gaps,
+       gap_count);
   return out;
 }
 

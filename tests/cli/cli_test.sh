@@ -211,5 +211,55 @@ grep -q "dropped" "$work/stdout" || { echo "FAIL allan_tau_dropped: no note"; fa
 expect_fail allan_hdf5_missing "no dataset '/nope'" -- "$gyrolab" allan --input "$work/noise.h5" --format hdf5 --column /nope --data rate --units deg/h --rate-hz 100 --out "$work/out"
 expect_fail allan_all_too_big "O\(N²\)" -- "$gyrolab" allan --input "$work/noise.h5" --format hdf5 --column /rate_deg_per_h --data rate --units deg/h --rate-hz 100 --taus all --out "$work/out"
 
+# --- allan, streamed (out of core) -----------------------------------------------------------
+# The same statistics bit for bit as in memory, for text (τ0 from the time column) and f64, in
+# chunks of a few lines; no scratch file left behind; errors with the file line of a late chunk.
+mkdir -p "$work/scratch"
+same_statistics() {  # NAME memory.json streamed.json
+  python3 - "$2" "$3" <<'PY' || { echo "FAIL $1: statistics differ"; failures=$((failures + 1)); }
+import json, sys
+m, s = (json.load(open(p)) for p in sys.argv[1:3])
+assert m["streamed"] is False and s["streamed"] is True, (m["streamed"], s["streamed"])
+for d in (m, s):
+    del d["streamed"]
+assert m == s
+PY
+}
+stats=adev,oadev,mdev,tdev,hdev,ohdev,totdev,mtotdev,htotdev,theo1
+expect_ok allan_text_memory -- "$gyrolab" allan --input "$work/drift.csv" --data rate --units deg/h --stats $stats --json
+cp "$work/stdout" "$work/memory.json"
+expect_ok allan_text_streamed -- "$gyrolab" allan --input "$work/drift.csv" --data rate --units deg/h --stats $stats --json --stream --chunk-size 100 --scratch-dir "$work/scratch"
+same_statistics allan_text_streamed "$work/memory.json" "$work/stdout"
+"$gyrolab" simulate-noise --output "$work/noise.f64" --format f64 --rate-hz 100 --samples 200000 --arw 0.01 --rrw 0.5 --seed 5 >/dev/null
+expect_ok allan_f64_memory -- "$gyrolab" allan --input "$work/noise.f64" --format f64 --data rate --units deg/h --rate-hz 100 --stats oadev,mdev,totdev --fit --json
+cp "$work/stdout" "$work/memory.json"
+# --memory-limit below the file's needs switches to the streamed path by itself.
+expect_ok allan_f64_auto_streamed -- "$gyrolab" allan --input "$work/noise.f64" --format f64 --data rate --units deg/h --rate-hz 100 --stats oadev,mdev,totdev --fit --json --memory-limit 1M --chunk-size 4k --scratch-dir "$work/scratch"
+same_statistics allan_f64_auto_streamed "$work/memory.json" "$work/stdout"
+expect_fail allan_stream_text_cell "text_cell.csv:50: column 'rate_deg_per_h' holds 'oops'" -- "$gyrolab" allan --input "$work/text_cell.csv" --data rate --units deg/h --stream --chunk-size 64 --scratch-dir "$work/scratch" --out "$work/out"
+expect_fail allan_stream_gap "gap.csv.*gap" -- "$gyrolab" allan --input "$work/gap.csv" --data rate --units deg/h --stream --chunk-size 64 --scratch-dir "$work/scratch" --out "$work/out"
+expect_fail allan_stream_scratch "scratch directory $work/nope" -- "$gyrolab" allan --input "$work/drift.csv" --data rate --units deg/h --stream --scratch-dir "$work/nope" --out "$work/out"
+# Bounded memory: 1e7 i32 samples (40 MB; ~400 MB of samples, rates, x and prefix sums in
+# memory) under a 64 MiB limit on the data segment (RLIMIT_DATA counts heap and private
+# anonymous memory, not shared file mappings): the streamed path runs and matches the
+# in-memory one, which cannot allocate. Skipped where even --version does not fit (sanitizers).
+head -c 40000000 /dev/urandom >"$work/counts.i32"
+if (ulimit -d 65536 && "$gyrolab" --version >/dev/null 2>&1); then
+  expect_ok allan_i32_memory -- "$gyrolab" allan --input "$work/counts.i32" --format i32 --scale 1e-3 --data increment --units arcsec --rate-hz 400 --stats oadev,mdev --json
+  cp "$work/stdout" "$work/memory.json"
+  expect_ok allan_i32_streamed_in_64MiB -- bash -c "ulimit -d 65536 && exec \"\$0\" \"\$@\"" "$gyrolab" allan --input "$work/counts.i32" --format i32 --scale 1e-3 --data increment --units arcsec --rate-hz 400 --stats oadev,mdev --json --stream --scratch-dir "$work/scratch"
+  same_statistics allan_i32_streamed_in_64MiB "$work/memory.json" "$work/stdout"
+  if (ulimit -d 65536 && "$gyrolab" allan --input "$work/counts.i32" --format i32 --scale 1e-3 --data increment --units arcsec --rate-hz 400 --stats oadev,mdev >/dev/null 2>&1); then
+    echo "FAIL allan_i32_memory_in_64MiB: the in-memory path fit in 64 MiB, so the limit proves nothing"
+    failures=$((failures + 1))
+  fi
+else
+  echo "skip allan_i32_streamed_in_64MiB: the program does not start under ulimit -d"
+fi
+rm -f "$work/counts.i32" "$work/noise.f64"
+if [[ -n "$(ls -A "$work/scratch")" ]]; then
+  echo "FAIL allan_stream: scratch files left: $(ls "$work/scratch")"; failures=$((failures + 1))
+fi
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -18,6 +18,7 @@ namespace gyrolab::reduction::allan {
 
 // Lazily built data shared by every Compute of one PhaseSeries.
 struct PhaseSeries::Cache {
+  ArrayStorage storage;  // where the prefix sums go
   std::once_flag prefix_once;
   detail::PrefixSums prefix;
 };
@@ -367,8 +368,9 @@ std::vector<double> PhaseFromFrequency(std::span<const double> y, double tau0_s)
 // ---------------------------------------------------------------------------------------------
 // PhaseSeries
 
-PhaseSeries::PhaseSeries(std::span<const double> x, double tau0_s)
+PhaseSeries::PhaseSeries(std::span<const double> x, double tau0_s, ArrayStorage storage)
     : x_(x), tau0_s_(tau0_s), cache_(std::make_unique<Cache>()) {
+  cache_->storage = std::move(storage);
   ValidateTau0(tau0_s, "PhaseSeries");
   if (x.size() < 2)
     throw ParameterError(
@@ -408,7 +410,8 @@ std::vector<std::vector<AllanPoint>> PhaseSeries::Compute(
     if (UsesPrefixSums(request.statistic) && !request.m.empty()) needs_prefix = true;
   }
   if (needs_prefix)
-    std::call_once(cache_->prefix_once, [&] { cache_->prefix = detail::BuildPrefixSums(x_); });
+    std::call_once(cache_->prefix_once,
+                   [&] { cache_->prefix = detail::BuildPrefixSums(x_, cache_->storage); });
   const detail::PrefixSums* prefix = needs_prefix ? &cache_->prefix : nullptr;
 
   // MDEV/TDEV's stencil at m: on hi + lo, or on hi alone where that is as exact.

@@ -20,8 +20,9 @@
 // terms, every τ per tile, and τ whose m double (octave grids) evaluated together so that
 // streams they share are loaded once. TOTDEV's reflected ends are index arithmetic (no 3N
 // copy). MDEV/TDEV/MTOTDEV/TTOTDEV read prefix sums of x built once per PhaseSeries
-// (12 bytes per point; building them, with the first touch of that memory, costs ~1.5-4 s at
-// N = 1e8 on the project's machines: keep the PhaseSeries for repeated analyses). Measured
+// (12 bytes per point, in anonymous memory or a scratch file: PhaseSeries' `storage`; building
+// them, with the first touch of that memory, costs ~1.5-4 s at N = 1e8 on the project's
+// machines: keep the PhaseSeries for repeated analyses). Measured
 // (bench/allan_bench.cc, 1e8 rate samples, octave grid, median of 3, prepared PhaseSeries,
 // shared 2-core AMD EPYC): OADEV 0.48 s (5.2e9 samples·τ/s), ADEV 0.31 s, MDEV 0.91 s,
 // TDEV 0.91 s, HDEV 0.35 s, OHDEV 0.94 s, TOTDEV 0.60 s; all seven in one call 2.8 s.
@@ -41,6 +42,7 @@
 #include <span>
 #include <vector>
 
+#include "gyrolab/core/memory.h"
 #include "gyrolab/reduction/allan/statistic.h"
 
 namespace gyrolab::reduction::allan {
@@ -161,8 +163,11 @@ struct AllanRequest {
 class PhaseSeries {
  public:
   // Keeps a view of x (not a copy): x must outlive the PhaseSeries. Throws ParameterError for
-  // τ0 ≤ 0 or not finite, N < 2, or a non-finite x[i] (naming i).
-  PhaseSeries(std::span<const double> x, double tau0_s);
+  // τ0 ≤ 0 or not finite, N < 2, or a non-finite x[i] (naming i). `storage` is where the prefix
+  // sums live (12 bytes per point): anonymous memory by default; a scratch-file mapping for a
+  // record larger than memory (x itself may be a mapped file too: io/streamed_input.h). The
+  // results are the same, bit for bit.
+  PhaseSeries(std::span<const double> x, double tau0_s, ArrayStorage storage = {});
   ~PhaseSeries();
   PhaseSeries(PhaseSeries&&) noexcept;
   PhaseSeries& operator=(PhaseSeries&&) noexcept;

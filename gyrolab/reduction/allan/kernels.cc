@@ -43,10 +43,17 @@ constexpr std::size_t kHugePage = std::size_t{2} << 20;
 // LargeArray
 
 template <typename T>
-LargeArray<T>::LargeArray(std::size_t size) : size_(size) {
+LargeArray<T>::LargeArray(std::size_t size, const ArrayStorage& storage) : size_(size) {
   const std::size_t bytes = size * sizeof(T);
   if (bytes < kHugePage) {
     data_ = new T[size == 0 ? 1 : size]();
+    return;
+  }
+  if (storage.file_backed()) {
+    // Page cache of a scratch file (zero-filled, space reserved, huge pages hinted).
+    bytes_ = bytes;
+    base_ = MapScratchFile(storage.scratch_dir, bytes);
+    data_ = static_cast<T*>(base_);
     return;
   }
   // Map one huge page more than needed and start the array on a 2 MiB boundary, so that every
@@ -112,9 +119,9 @@ void AdviseHugePages(void* data, std::size_t bytes) {
 // ---------------------------------------------------------------------------------------------
 // Prefix sums
 
-PrefixSums BuildPrefixSums(std::span<const double> x) {
+PrefixSums BuildPrefixSums(std::span<const double> x, const ArrayStorage& storage) {
   const std::size_t n = x.size();
-  PrefixSums p{LargeArray<double>(n + 1), LargeArray<float>(n + 1)};
+  PrefixSums p{LargeArray<double>(n + 1, storage), LargeArray<float>(n + 1, storage)};
   double* hi = p.hi.data();
   float* lo = p.lo.data();
   // The line through the end points.

@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <span>
 
+#include "gyrolab/core/memory.h"
+
 namespace gyrolab::reduction::allan::detail {
 
 // Threads of the fused Allan pass: 0 (default) uses every core. The pass splits its work into
@@ -42,14 +44,17 @@ class CompensatedSum {
   double compensation_ = 0;
 };
 
-// A large zero-initialised array of trivially copyable T in anonymous memory with transparent
-// huge pages requested (madvise(MADV_HUGEPAGE)): first touch of 4 KiB pages costs ~0.2 GB/s on
-// the project's machines, huge pages 0.5-10 GB/s. Move-only.
+// A large zero-initialised array of trivially copyable T. Allocation policy `storage`: anonymous
+// memory with transparent huge pages requested (madvise(MADV_HUGEPAGE); first touch of 4 KiB
+// pages costs ~0.2 GB/s on the project's machines, huge pages 0.5-10 GB/s), or, when
+// storage.file_backed(), a shared mapping of an unlinked scratch file (core/memory.h: page cache
+// rather than anonymous memory, for records larger than memory). Below 2 MiB always the heap.
+// Move-only.
 template <typename T>
 class LargeArray {
  public:
   LargeArray() = default;
-  explicit LargeArray(std::size_t size);
+  explicit LargeArray(std::size_t size, const ArrayStorage& storage = {});
   LargeArray(LargeArray&& other) noexcept;
   LargeArray& operator=(LargeArray&& other) noexcept;
   LargeArray(const LargeArray&) = delete;
@@ -65,7 +70,7 @@ class LargeArray {
  private:
   void Release();
   T* data_ = nullptr;
-  void* base_ = nullptr;  // start of the mapping when mmap'ed, else nullptr (new[])
+  void* base_ = nullptr;  // start of the mapping when mmap'ed (anonymous or file), else nullptr
   std::size_t size_ = 0;
   std::size_t bytes_ = 0;  // length of the mapping
 };
@@ -89,8 +94,8 @@ struct PrefixSums {
   double max_abs_lo = 0;  // max |lo[k]|: bounds what hi alone misses
 };
 
-// Builds the prefix sums of x (one O(N) pass, sequential: ~1 ns per point).
-PrefixSums BuildPrefixSums(std::span<const double> x);
+// Builds the prefix sums of x (one O(N) pass, sequential: ~1 ns per point) in `storage`.
+PrefixSums BuildPrefixSums(std::span<const double> x, const ArrayStorage& storage = {});
 
 // The fused stencils for 1 ≤ jobs ≤ kMaxChain averaging factors m[0..jobs−1] of a doubling
 // chain, m[j+1] = 2·m[j] (one job is a chain too), over terms i < count (x, hi, lo point at

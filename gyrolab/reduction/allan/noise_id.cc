@@ -30,17 +30,58 @@ bool IsHadamard(Statistic statistic) {
          statistic == Statistic::kHtotdev;
 }
 
+// The series z of the lag-1 method, never stored (at m = 1 a copy would be as large as the
+// record): the phase decimated by m, z_k = x[k·m], differenced d times, generated block by
+// block. Each block repeats the in-place differencing z[k] = z[k+1] − z[k] of the d levels on
+// its own values, so every z value is bit for bit what differencing a stored copy gives.
+class DifferencedDecimation {
+ public:
+  DifferencedDecimation(std::span<const double> phase, std::size_t m, int d)
+      : phase_(phase), m_(m), d_(static_cast<std::size_t>(d)) {}
+  std::size_t size() const { return (phase_.size() - 1) / m_ + 1 - d_; }
+  // Calls visit(z_k) for k = 0 … size() − 1 in order.
+  template <typename Visit>
+  void ForEach(Visit visit) const {
+    constexpr std::size_t kBlock = 4096;
+    double buffer[kBlock + 4];
+    const std::size_t n = size();
+    for (std::size_t k0 = 0; k0 < n; k0 += kBlock) {
+      const std::size_t len = std::min(kBlock, n - k0);
+      for (std::size_t j = 0; j < len + d_; ++j) buffer[j] = phase_[(k0 + j) * m_];
+      for (std::size_t level = 1; level <= d_; ++level) {
+        for (std::size_t j = 0; j + level < len + d_; ++j) {
+          buffer[j] = buffer[j + 1] - buffer[j];
+        }
+      }
+      for (std::size_t j = 0; j < len; ++j) visit(buffer[j]);
+    }
+  }
+
+ private:
+  std::span<const double> phase_;
+  std::size_t m_;
+  std::size_t d_;
+};
+
 // Lag-1 autocorrelation with Stable32's normalization: lag-1 autocovariance over n, divided by
-// the sample variance over n − 1. NaN for a series without variation.
-double Lag1Autocorrelation(const std::vector<double>& z) {
+// the sample variance over n − 1. NaN for a series without variation. Each sum runs in index
+// order (mean; then covariance and variance side by side, each its own accumulator).
+double Lag1Autocorrelation(const DifferencedDecimation& z) {
   const auto n = static_cast<double>(z.size());
   double mean = 0.0;
-  for (double v : z) mean += v;
+  z.ForEach([&](double v) { mean += v; });
   mean /= n;
   double covariance = 0.0;
-  for (std::size_t k = 0; k + 1 < z.size(); ++k) covariance += (z[k] - mean) * (z[k + 1] - mean);
   double variance = 0.0;
-  for (double v : z) variance += (v - mean) * (v - mean);
+  bool first = true;
+  double previous = 0.0;
+  z.ForEach([&](double v) {
+    const double centred = v - mean;
+    if (!first) covariance += previous * centred;
+    variance += centred * centred;
+    previous = centred;
+    first = false;
+  });
   if (!(variance > 0.0)) return kNan;
   return (covariance / n) / (variance / (n - 1.0));
 }
@@ -83,15 +124,11 @@ double ModifiedAvar(std::span<const double> x, std::size_t m) {
 
 NoiseIdentification Lag1AcfIdentification(std::span<const double> phase, std::size_t m, int d_max,
                                           int alpha_min) {
-  // Step a: the phase decimated by m (phase at τ spacing, no averaging, no overlap).
-  std::vector<double> z;
-  z.reserve(phase.size() / m + 1);
-  for (std::size_t k = 0; k < phase.size(); k += m) z.push_back(phase[k]);
-
   int d = 0;
   while (true) {
-    // Step b: lag-1 autocorrelation r1 and δ = r1/(1 + r1).
-    const double r1 = Lag1Autocorrelation(z);
+    // Step a (and c): the phase decimated by m (phase at τ spacing, no averaging, no overlap),
+    // differenced d times. Step b: lag-1 autocorrelation r1 and δ = r1/(1 + r1).
+    const double r1 = Lag1Autocorrelation(DifferencedDecimation(phase, m, d));
     if (std::isnan(r1)) return NoiseIdentification{0, kNan, Method::kNone, d};
     const double delta = r1 / (1.0 + r1);
     // Step c: stop when the differenced series is stationary enough or d reaches d_max.
@@ -101,8 +138,6 @@ NoiseIdentification Lag1AcfIdentification(std::span<const double> phase, std::si
       const int alpha = 2 - static_cast<int>(std::lround(2.0 * delta)) - 2 * d;
       return NoiseIdentification{std::clamp(alpha, alpha_min, 2), estimate, Method::kLag1Acf, d};
     }
-    for (std::size_t k = 0; k + 1 < z.size(); ++k) z[k] = z[k + 1] - z[k];
-    z.pop_back();
     ++d;
   }
 }
@@ -167,9 +202,13 @@ NoiseIdentification B1Identification(std::span<const double> phase, std::size_t 
 
 NoiseIdentification IdentifyNoise(std::span<const double> phase, int m, Statistic statistic) {
   Require(m >= 1, "IdentifyNoise: m = " + std::to_string(m), "must be >= 1");
-  for (std::size_t i = 0; i < phase.size(); ++i)
-    Require(std::isfinite(phase[i]), "IdentifyNoise: phase[" + std::to_string(i) + "]",
-            "must be finite");
+  // The message is built only for the sample that fails (one string per sample cost more than
+  // the identification itself).
+  for (std::size_t i = 0; i < phase.size(); ++i) {
+    if (!std::isfinite(phase[i])) {
+      Require(false, "IdentifyNoise: phase[" + std::to_string(i) + "]", "must be finite");
+    }
+  }
   const auto mu = static_cast<std::size_t>(m);
   const std::size_t intervals = phase.empty() ? 0 : (phase.size() - 1) / mu;
   const int d_max = IsHadamard(statistic) ? 3 : 2;

@@ -2,6 +2,7 @@
 // round trips on synthetic power-law noise of known α.
 #include "gyrolab/reduction/allan/noise_id.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -269,6 +270,54 @@ TEST(AllanNoise, B1IdentificationSeparatesTheFmNoisesOfShortRecords) {
     }
     std::printf("  alpha %2d: %d/20 identified by B1 at K = 20\n", c.alpha, correct);
     EXPECT_GE(correct, c.min_correct) << "alpha " << c.alpha;
+  }
+}
+
+// The lag-1 method as first written: a stored copy of the decimated phase, differenced in place
+// (Riley and Greenhall 2004, steps a-d of noise_id.h), for the test below.
+NoiseIdentification Lag1WithStoredCopy(const std::vector<double>& phase, std::size_t m, int d_max,
+                                       int alpha_min) {
+  std::vector<double> z;
+  for (std::size_t k = 0; k < phase.size(); k += m) z.push_back(phase[k]);
+  for (int d = 0;; ++d) {
+    const auto n = static_cast<double>(z.size());
+    double mean = 0.0;
+    for (double v : z) mean += v;
+    mean /= n;
+    double covariance = 0.0;
+    for (std::size_t k = 0; k + 1 < z.size(); ++k) covariance += (z[k] - mean) * (z[k + 1] - mean);
+    double variance = 0.0;
+    for (double v : z) variance += (v - mean) * (v - mean);
+    const double r1 = (covariance / n) / (variance / (n - 1.0));
+    const double delta = r1 / (1.0 + r1);
+    if (delta < 0.25 || d >= d_max) {
+      const int alpha = 2 - static_cast<int>(std::lround(2.0 * delta)) - 2 * d;
+      return NoiseIdentification{std::clamp(alpha, alpha_min, 2), -2.0 * (delta + d) + 2.0,
+                                 Method::kLag1Acf, d};
+    }
+    for (std::size_t k = 0; k + 1 < z.size(); ++k) z[k] = z[k + 1] - z[k];
+    z.pop_back();
+  }
+}
+
+TEST(AllanNoise, LagOneIdentificationWithoutACopyIsBitForBitTheStoredCopyOne) {
+  // IdentifyNoise generates the decimated, differenced phase block by block (no O(N/m) copy,
+  // for records larger than memory); every α̂ must equal the stored-copy computation exactly,
+  // over several 4096-value blocks and every difference order d = 0..3.
+  const std::size_t n = 20'011;
+  for (int alpha = 2; alpha >= -4; --alpha) {
+    const std::vector<double> x = PowerLawPhase(alpha, n, 99);
+    for (std::size_t m : {1u, 3u, 7u, 64u}) {
+      for (Statistic statistic : {Statistic::kOadev, Statistic::kHdev}) {
+        const bool hadamard = statistic == Statistic::kHdev;
+        const NoiseIdentification id = IdentifyNoise(x, static_cast<int>(m), statistic);
+        const NoiseIdentification ref =
+            Lag1WithStoredCopy(x, m, hadamard ? 3 : 2, hadamard ? -4 : -2);
+        EXPECT_EQ(id.alpha, ref.alpha) << "alpha " << alpha << " m " << m;
+        EXPECT_EQ(id.differences, ref.differences) << "alpha " << alpha << " m " << m;
+        EXPECT_EQ(id.alpha_estimate, ref.alpha_estimate) << "alpha " << alpha << " m " << m;
+      }
+    }
   }
 }
 

@@ -108,6 +108,8 @@ class PhaseIntegrator {
   PhaseIntegrator(DataKind kind, double input_si, double tau0_s);
   // True when x has one point more than the samples, x_0 = 0 (every kind but angle and phase).
   bool leading_zero() const { return integrates_; }
+  // True when x depends on τ0 (rate, specific force, frequency: x sums v·si·τ0).
+  bool needs_tau0() const { return rate_type_; }
   // Replaces each v by its x, continuing from the previous call.
   void Convert(std::span<double> v);
 

@@ -28,10 +28,7 @@ StreamedInput StreamAnalysisInput(const std::string& path, const SeriesReadOptio
   std::optional<ScratchFile> times;
   const double given_tau0 = analysis.sample_rate_hz != 0.0 ? 1.0 / analysis.sample_rate_hz : 0.0;
   PhaseIntegrator integrator(analysis.kind, units.input.si, given_tau0);
-  const bool rate_type = analysis.kind == DataKind::kRate ||
-                         analysis.kind == DataKind::kSpecificForce ||
-                         analysis.kind == DataKind::kFrequency;
-  const bool deferred = rate_type && given_tau0 == 0.0;
+  const bool deferred = integrator.needs_tau0() && given_tau0 == 0.0;
   if (integrator.leading_zero()) {
     const double zero = 0.0;
     phase.Append(&zero, sizeof zero);

@@ -1,11 +1,13 @@
 #include "gyrolab/io/analysis_input.h"
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/reduction/allan/deviations.h"
 
 namespace gyrolab::io {
 namespace {
@@ -58,6 +60,21 @@ TEST(AnalysisInput, CompensatedPrefixSumKeepsDigitsOverManySamples) {
   std::vector<double> v(10'000'000, 0.1);
   const auto in = PrepareAnalysisInput(Of(v), DataKind::kFrequency, "1", 1.0);
   EXPECT_NEAR(in.phase.back(), 1e6, 1e-8);
+}
+
+TEST(AnalysisInput, IntegratesBitForBitAsPhaseFromFrequency) {
+  // The drift commands' integration (PhaseIntegrator, Neumaier) and the Allan library's
+  // (PhaseFromFrequency, TwoSum) carry the exact rounding error of every add: the same x.
+  std::vector<double> y(100'000);
+  std::uint64_t state = 12345;
+  for (double& v : y) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    v = 1e-3 + static_cast<double>(state >> 11) * 0x1.0p-53 * std::pow(10.0, (state >> 60) % 8);
+  }
+  const auto in = PrepareAnalysisInput(Of(y), DataKind::kFrequency, "1", 400.0);
+  const std::vector<double> x = reduction::allan::PhaseFromFrequency(y, in.tau0_s);
+  ASSERT_EQ(in.phase.size(), x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) ASSERT_EQ(in.phase[k], x[k]) << k;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 # Google Benchmark programs for the hot paths. Run: build/release/bench/gyrolab_bench
 add_executable(gyrolab_bench gyro_simulation_bench.cc six_position_job_bench.cc parse_bench.cc
   allan_bench.cc
+  stream_bench.cc
   tumble_bench.cc
   rate_table_bench.cc
   drift_run_bench.cc

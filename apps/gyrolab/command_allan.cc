@@ -1,11 +1,19 @@
 // gyrolab allan --input FILE --data KIND --units U [--rate-hz F] [--taus GRID]
 //               [--stats oadev,mdev,…] [--confidence 0.683] [--json] [--out DIR]
+//               [--fit [--fit-terms q,n,b,k,r,gm,sin] [--fit-markov-time S]
+//                [--fit-sinusoid-frequency HZ] [--fit-selection significance|bic|none]]
+//               [--stream] [--memory-limit SIZE] [--scratch-dir DIR] [--chunk-size SIZE]
 // The Allan-variance family (NIST SP 1065) with χ² confidence intervals from Greenhall's
-// equivalent degrees of freedom and the identified power-law noise at each τ.
+// equivalent degrees of freedom and the identified power-law noise at each τ. A file whose
+// in-memory analysis would exceed --memory-limit (or any file with --stream) is streamed into
+// scratch files (io/streamed_input.h): bounded memory, the same results bit for bit.
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <span>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -28,19 +36,138 @@ namespace a = gyrolab::reduction::allan;
 
 struct AllanCli {
   SeriesCli series;
+  StreamCli stream;
   std::string taus = "octave";
   std::vector<std::string> stats = {"oadev"};
   double confidence = 0.683;
   std::string out;
   bool json = false;
   bool fit = false;
+  std::vector<std::string> fit_terms;  // empty: q, n, b, k, r
+  double fit_markov_time_s = 0.0;      // > 0: fixed T_c, else searched
+  double fit_sinusoid_hz = 0.0;        // > 0: fixed f0, else searched
+  std::string fit_selection = "significance";
 };
+
+// --fit-terms keys: the IEEE 952 letters, the library's term keys, and the common
+// abbreviations (gyro and accelerometer).
+std::optional<reduction::noise::NoiseTerm> ParseNoiseTerm(const std::string& key) {
+  using reduction::noise::NoiseTerm;
+  const std::pair<const char*, NoiseTerm> names[] = {
+      {"q", NoiseTerm::kQuantization},
+      {"quantization", NoiseTerm::kQuantization},
+      {"n", NoiseTerm::kAngleRandomWalk},
+      {"arw", NoiseTerm::kAngleRandomWalk},
+      {"vrw", NoiseTerm::kAngleRandomWalk},
+      {"angle_random_walk", NoiseTerm::kAngleRandomWalk},
+      {"velocity_random_walk", NoiseTerm::kAngleRandomWalk},
+      {"b", NoiseTerm::kBiasInstability},
+      {"bias_instability", NoiseTerm::kBiasInstability},
+      {"k", NoiseTerm::kRateRandomWalk},
+      {"rrw", NoiseTerm::kRateRandomWalk},
+      {"rate_random_walk", NoiseTerm::kRateRandomWalk},
+      {"acceleration_random_walk", NoiseTerm::kRateRandomWalk},
+      {"r", NoiseTerm::kRateRamp},
+      {"ramp", NoiseTerm::kRateRamp},
+      {"rate_ramp", NoiseTerm::kRateRamp},
+      {"acceleration_ramp", NoiseTerm::kRateRamp},
+      {"gm", NoiseTerm::kGaussMarkov},
+      {"markov", NoiseTerm::kGaussMarkov},
+      {"gauss_markov", NoiseTerm::kGaussMarkov},
+      {"sin", NoiseTerm::kSinusoid},
+      {"sinusoid", NoiseTerm::kSinusoid}};
+  for (const auto& [name, term] : names) {
+    if (key == name) return term;
+  }
+  return std::nullopt;
+}
+
+// The fit options of the command line; throws InputError for an unknown or repeated term, a
+// fixed shape without its term, or a negative shape.
+reduction::noise::NoiseFitOptions FitOptions(const AllanCli& o) {
+  using reduction::noise::NoiseTerm;
+  reduction::noise::NoiseFitOptions options;
+  if (!o.fit_terms.empty()) {
+    options.terms.clear();
+    for (const auto& key : o.fit_terms) {
+      const auto term = ParseNoiseTerm(key);
+      if (!term) {
+        throw InputError("--fit-terms: unknown noise term '" + key +
+                         "'; use q (quantization), n (angle/velocity random walk), b (bias "
+                         "instability), k (rate/acceleration random walk), r (ramp), gm "
+                         "(Gauss-Markov), sin (sinusoid)");
+      }
+      if (std::find(options.terms.begin(), options.terms.end(), *term) != options.terms.end()) {
+        throw InputError("--fit-terms: '" + key + "' names the " +
+                         std::string(reduction::noise::NoiseTermKey(*term)) +
+                         " term a second time; list each term once");
+      }
+      options.terms.push_back(*term);
+    }
+  }
+  auto has = [&](NoiseTerm t) {
+    return std::find(options.terms.begin(), options.terms.end(), t) != options.terms.end();
+  };
+  if (!(o.fit_markov_time_s >= 0) || !std::isfinite(o.fit_markov_time_s)) {
+    throw InputError("--fit-markov-time must be a positive number of seconds");
+  }
+  if (!(o.fit_sinusoid_hz >= 0) || !std::isfinite(o.fit_sinusoid_hz)) {
+    throw InputError("--fit-sinusoid-frequency must be a positive number of Hz");
+  }
+  if (o.fit_markov_time_s > 0 && !has(NoiseTerm::kGaussMarkov)) {
+    throw InputError("--fit-markov-time fixes the Gauss-Markov term: add gm to --fit-terms");
+  }
+  if (o.fit_sinusoid_hz > 0 && !has(NoiseTerm::kSinusoid)) {
+    throw InputError("--fit-sinusoid-frequency fixes the sinusoid: add sin to --fit-terms");
+  }
+  options.markov_correlation_time_s = o.fit_markov_time_s;
+  options.sinusoid_frequency_hz = o.fit_sinusoid_hz;
+  options.selection = o.fit_selection == "none"  ? reduction::noise::SelectionRule::kNone
+                      : o.fit_selection == "bic" ? reduction::noise::SelectionRule::kBic
+                                                 : reduction::noise::SelectionRule::kSignificance;
+  return options;
+}
+
+// The record as the statistics see it, from the in-memory or the streamed path.
+struct AllanRecord {
+  std::optional<io::AnalysisInput> memory;
+  std::optional<io::StreamedInput> streamed;
+  std::span<const double> phase;
+  double tau0_s = 0;
+  io::DataKind kind = io::DataKind::kRate;
+  units::NamedUnit output_unit, integrated_unit;
+  std::vector<std::string> notes;
+  ArrayStorage storage;  // of the prefix sums: the scratch directory when streamed
+};
+
+void LoadRecord(const AllanCli& o, AllanRecord& r) {
+  const std::string& path = o.series.inputs.front();
+  auto take = [&r](const auto& in) {
+    r.tau0_s = in.tau0_s;
+    r.kind = in.kind;
+    r.output_unit = in.output_unit;
+    r.integrated_unit = in.integrated_unit;
+    r.notes = in.notes;
+  };
+  if (ShouldStream(o.stream, o.series, path)) {
+    const auto& in = r.streamed.emplace(io::StreamAnalysisInput(
+        path, ReadOptionsOf(o.series), AnalysisOptionsOf(o.series), StreamOptionsOf(o.stream)));
+    take(in);
+    r.phase = in.phase();
+    r.storage = in.storage;
+  } else {
+    const auto& in = r.memory.emplace(LoadAnalysisInput(o.series, path));
+    take(in);
+    r.phase = in.phase;
+  }
+}
 
 // IEEE Std 952 Annex C noise terms fitted jointly to the overlapping Allan variance of the
 // record on an octave grid, and the classic slope read-off beside them ("readoff_…").
-Figures FitNoise(const a::PhaseSeries& series, const io::AnalysisInput& in,
+Figures FitNoise(const a::PhaseSeries& series, io::DataKind kind,
+                 const reduction::noise::NoiseFitOptions& options, nlohmann::json& fit_json,
                  std::vector<std::string>& notes) {
-  if (in.kind == io::DataKind::kPhase || in.kind == io::DataKind::kFrequency) {
+  if (kind == io::DataKind::kPhase || kind == io::DataKind::kFrequency) {
     throw InputError(
         "--fit identifies inertial noise terms: use it with gyro or accelerometer "
         "data (--data rate, angle, increment, specific-force, velocity-increment)");
@@ -54,10 +181,25 @@ Figures FitNoise(const a::PhaseSeries& series, const io::AnalysisInput& in,
     curve.avar.push_back(p.deviation * p.deviation);
   }
   curve.sample_count = series.size() - 1;
-  curve.sample_period_s = in.tau0_s;
-  const bool gyro = in.is_gyro();
-  const auto fit = reduction::noise::FitNoiseModel(curve);
+  curve.sample_period_s = series.tau0_s();
+  const bool gyro = io::IsGyro(kind);
+  const auto fit = reduction::noise::FitNoiseModel(curve, options);
   Figures figures = fit.ToFigures(gyro);
+  std::vector<std::string> requested, dropped;
+  for (const auto term : options.terms) {
+    requested.emplace_back(reduction::noise::NoiseTermKey(term));
+  }
+  for (const auto term : fit.dropped) dropped.emplace_back(reduction::noise::NoiseTermKey(term));
+  fit_json = {
+      {"terms", requested},
+      {"dropped", dropped},
+      {"selection", options.selection == reduction::noise::SelectionRule::kNone  ? "none"
+                    : options.selection == reduction::noise::SelectionRule::kBic ? "bic"
+                                                                                 : "significance"},
+      {"instrument", gyro ? "gyro" : "accelerometer"},
+      {"chi2_per_dof", fit.chi2_per_dof},
+      {"generalized_chi2_per_dof", fit.generalized_chi2_per_dof},
+      {"dof", fit.dof}};
   figures.push_back(
       {"fit_chi2_per_dof", fit.chi2_per_dof, "1", std::nan(""), {}, "goodness of the joint fit"});
   for (const auto& flag : fit.quality_flags) notes.push_back("noise fit: " + flag);
@@ -127,11 +269,14 @@ int RunAllan(const AllanCli& o) {
     }
     statistics.push_back(*s);
   }
-  const LoadedInput loaded = LoadAnalysisInput(o.series, o.series.inputs.front());
-  const io::AnalysisInput& in = loaded.input;
-  std::vector<std::string> notes = loaded.notes;
+  const reduction::noise::NoiseFitOptions fit_options = FitOptions(o);
+  const bool progress = isatty(STDERR_FILENO) != 0;
+  if (progress) std::cerr << "gyrolab allan: reading …\r" << std::flush;
+  AllanRecord in;
+  LoadRecord(o, in);
+  std::vector<std::string> notes = in.notes;
   const std::size_t n = in.phase.size();
-  const a::PhaseSeries series(in.phase, in.tau0_s);
+  const a::PhaseSeries series(in.phase, in.tau0_s, in.storage);
   std::vector<a::AllanRequest> requests;
   for (const auto statistic : statistics) {
     a::TauSelection selection = SelectGrid(o.taus, statistic, n, in.tau0_s);
@@ -147,7 +292,6 @@ int RunAllan(const AllanCli& o) {
     }
     requests.push_back({statistic, selection.m});
   }
-  const bool progress = isatty(STDERR_FILENO) != 0;
   if (progress) std::cerr << "gyrolab allan: " << n << " points, computing …\r" << std::flush;
   const auto results = series.Compute(requests);
   if (progress) std::cerr << std::string(60, ' ') << '\r' << std::flush;
@@ -192,15 +336,18 @@ int RunAllan(const AllanCli& o) {
     statistics_json[std::string(a::StatisticKey(statistic))] = j;
   }
   Figures figures;
-  if (o.fit) figures = FitNoise(series, in, notes);
+  nlohmann::json fit_json;
+  if (o.fit) figures = FitNoise(series, in.kind, fit_options, fit_json, notes);
   nlohmann::json doc = io::ResultDocument("allan", figures);
+  if (o.fit) doc["fit"] = fit_json;
   doc["statistics"] = statistics_json;
   doc["confidence"] = o.confidence;
   doc["points"] = n;
   doc["tau0_s"] = in.tau0_s;
+  doc["streamed"] = in.streamed.has_value();
   doc["notes"] = notes;
-  std::string text = fmt::format("{} points, τ0 = {:g} s, confidence {:g} (χ², Greenhall EDF)\n", n,
-                                 in.tau0_s, o.confidence) +
+  std::string text = fmt::format("{} points{}, τ0 = {:g} s, confidence {:g} (χ², Greenhall EDF)\n",
+                                 n, in.streamed ? " (streamed)" : "", in.tau0_s, o.confidence) +
                      table;
   if (!figures.empty()) {
     text += "\nnoise terms (IEEE Std 952 Annex C)\n" + io::FiguresTable(figures);
@@ -215,6 +362,7 @@ Action AddAllanCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "allan", "Allan-variance family (NIST SP 1065) with confidence intervals and noise type");
   AddSeriesOptions(cmd, o->series, false);
+  AddStreamOptions(cmd, o->stream);
   cmd->add_option("--taus", o->taus,
                   "octave (default), decade, all, N-per-decade or a list of "
                   "τ in seconds");
@@ -223,9 +371,25 @@ Action AddAllanCommand(CLI::App& app) {
                   "mtotdev, ttotdev, htotdev, theo1; comma-separated")
       ->delimiter(',');
   cmd->add_option("--confidence", o->confidence, "confidence of the χ² intervals (0.683)");
-  cmd->add_flag("--fit", o->fit,
-                "fit quantization, angle/velocity random walk, bias "
-                "instability, rate random walk and ramp (IEEE Std 952)");
+  auto* fit = cmd->add_flag("--fit", o->fit,
+                            "fit the noise terms (IEEE Std 952): by default quantization, "
+                            "angle/velocity random walk, bias instability, rate/acceleration "
+                            "random walk and ramp");
+  cmd->add_option("--fit-terms", o->fit_terms,
+                  "terms of --fit, comma-separated: q, n, b, k, r (default), gm "
+                  "(first-order Gauss-Markov), sin (sinusoid)")
+      ->delimiter(',')
+      ->needs(fit);
+  cmd->add_option("--fit-markov-time", o->fit_markov_time_s,
+                  "fix the Gauss-Markov correlation time, s (default: searched)")
+      ->needs(fit);
+  cmd->add_option("--fit-sinusoid-frequency", o->fit_sinusoid_hz,
+                  "fix the sinusoid frequency, Hz (default: searched)")
+      ->needs(fit);
+  cmd->add_option("--fit-selection", o->fit_selection,
+                  "significance (default: drop terms below 2σ), bic, or none (keep all)")
+      ->check(CLI::IsMember({"significance", "bic", "none"}))
+      ->needs(fit);
   cmd->add_option("--out", o->out, "directory for result.json");
   cmd->add_flag("--json", o->json, "print one JSON document on stdout");
   return [o]() { return RunAllan(*o); };

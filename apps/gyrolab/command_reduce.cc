@@ -88,7 +88,17 @@ Action AddReduceCommand(CLI::App& app) {
       "multi-position-rate",
       "Least-squares fit of K, R, MU_IA, MU_SA (and S) to any set of >= 4 positions");
   AddCommon(multi_cmd, *multi);
+  const Action tumble = AddReduceTumbleCommand(*reduce);
+  const auto rate_table = AddReduceRateTableCommand(*reduce);
+  const Action drift_run = AddReduceDriftRunCommand(*reduce);
+  const auto dynamic = AddReduceDynamicCommands(*reduce);
+  const ReduceSubcommands servo = AddReduceServoCommands(reduce);
   return [=]() {
+    if (servo.parsed()) return servo.run();
+    if (const int rc = dynamic(); rc >= 0) return rc;
+    if (reduce->got_subcommand("tumble")) return tumble();
+    if (reduce->got_subcommand("drift-run")) return drift_run();
+    if (const auto code = rate_table()) return *code;
     // A reduction that its data cannot determine is an input problem of that file.
     try {
       return RunReduction(six_cmd, *six, *multi);

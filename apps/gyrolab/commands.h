@@ -4,6 +4,7 @@
 // library errors (ConfigError, InputError, ParameterError, ReductionError) are caught in
 // main() and become one message on stderr with exit code 2.
 #include <functional>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -13,10 +14,26 @@ using Action = std::function<int()>;
 
 Action AddRunCommand(CLI::App& app);
 Action AddReduceCommand(CLI::App& app);
+Action AddReduceTumbleCommand(CLI::App& reduce);  // command_reduce_tumble.cc
+// `reduce rate-table` on the reduce subcommand; the action returns nullopt when not chosen.
+std::function<std::optional<int>()> AddReduceRateTableCommand(CLI::App& reduce);
+Action AddReduceDriftRunCommand(CLI::App& reduce);  // gyrolab reduce drift-run
 Action AddEarthCommand(CLI::App& app);
 Action AddDriftCommand(CLI::App& app);
 Action AddPsdCommand(CLI::App& app);
 Action AddAllanCommand(CLI::App& app);
 Action AddSimulateNoiseCommand(CLI::App& app);
+// Registers the rate-gyro dynamic-test reductions under `reduce`; the action returns −1
+// when none of them was invoked (command_reduce_dynamic.cc).
+using DynamicReduceAction = std::function<int()>;
+DynamicReduceAction AddReduceDynamicCommands(CLI::App& reduce);
+
+// Subcommands of `gyrolab reduce` registered from their own files: whether one of them was
+// parsed, and its action.
+struct ReduceSubcommands {
+  std::function<bool()> parsed;
+  Action run;
+};
+ReduceSubcommands AddReduceServoCommands(CLI::App* reduce);  // servo-test, torquer-linearity
 
 }  // namespace gyrolab::cli

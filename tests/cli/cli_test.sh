@@ -20,7 +20,7 @@ expect_fail() {
   if [[ $rc -ne 2 ]]; then
     echo "FAIL $name: exit code $rc, expected 2"; cat "$work/stderr"; failures=$((failures + 1)); return
   fi
-  if ! grep -Eq "$pattern" "$work/stderr"; then
+  if ! grep -Eq -e "$pattern" "$work/stderr"; then
     echo "FAIL $name: message does not match /$pattern/:"; cat "$work/stderr"
     failures=$((failures + 1)); return
   fi
@@ -128,6 +128,10 @@ expect_fail equal_currents_5_6 "equal56.csv.*5 and 6" -- "$gyrolab" reduce six-p
 expect_fail missing_file "nope.csv" -- "$gyrolab" reduce six-position-rate --input "$work/nope.csv" --latitude 40.88
 printf '[gyro]\npreset = "navigation-grade-floated"\ndrift_bias_deg_per_hr = 0.01\n' >"$work/unknown.toml"
 expect_fail unknown_key "unknown.toml:3:.*drift_bias_deg_per_hr" -- "$gyrolab" run "$work/unknown.toml" --out "$work/out"
+printf '[scenario]\nprocedure = "gyro-populaton"\n' >"$work/typo.toml"
+expect_fail unknown_procedure "typo.toml:2:.*unknown 'gyro-populaton'.*gyro-population" -- "$gyrolab" run "$work/typo.toml" --out "$work/out"
+printf '[scenario]\nprocedure = "gyro-population"\n[population]\ngyros = 0\n' >"$work/lot.toml"
+expect_fail population_size "lot.toml:4:.*gyros.*between 2 and 100000" -- "$gyrolab" run "$work/lot.toml" --out "$work/out"
 printf '[gyro]\nfloat_inertia_g_cm2 = -1\n' >"$work/negative.toml"
 expect_fail inertia_not_positive "negative.toml:.*float_inertia" -- "$gyrolab" run "$work/negative.toml" --out "$work/out"
 printf '[site]\nlatitude_deg = 120\n' >"$work/site.toml"
@@ -210,6 +214,361 @@ expect_ok allan_tau_dropped -- "$gyrolab" allan --input "$work/drift.csv" --data
 grep -q "dropped" "$work/stdout" || { echo "FAIL allan_tau_dropped: no note"; failures=$((failures + 1)); }
 expect_fail allan_hdf5_missing "no dataset '/nope'" -- "$gyrolab" allan --input "$work/noise.h5" --format hdf5 --column /nope --data rate --units deg/h --rate-hz 100 --out "$work/out"
 expect_fail allan_all_too_big "O\(N²\)" -- "$gyrolab" allan --input "$work/noise.h5" --format hdf5 --column /rate_deg_per_h --data rate --units deg/h --rate-hz 100 --taus all --out "$work/out"
+
+# --- accelerometer noise, fit terms (issue 3) ----------------------------------------------
+# Round trip: accelerometer noise with known coefficients → allan --fit → within 3σ.
+expect_ok simulate_accel -- "$gyrolab" simulate-noise --instrument accel --output "$work/accel.f64" --format f64 --rate-hz 100 --samples 1000000 --vrw 0.02 --bias-instability 20 --acceleration-random-walk 8 --quantization 2e-5 --seed 7 --json
+cp "$work/stdout" "$work/accel_injected.json"
+expect_ok allan_fit_accel -- "$gyrolab" allan --input "$work/accel.f64" --format f64 --data specific-force --units m/s^2 --rate-hz 100 --fit --json
+python3 - "$work/accel_injected.json" "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+injected = {x["name"]: x for x in json.load(open(sys.argv[1]))["figures"]}
+doc = json.load(open(sys.argv[2]))
+f = {x["name"]: x for x in doc["figures"]}
+assert doc["fit"]["instrument"] == "accelerometer", doc["fit"]
+units = {"quantization": "m/s", "velocity_random_walk": "m/s/sqrt(h)", "bias_instability": "ug",
+         "acceleration_random_walk": "m/s/sqrt(h)/h"}
+for name, unit in units.items():
+    x, t = f[name], injected[name]
+    assert x["unit"] == unit == t["unit"], (x, t)
+    assert abs(x["value"] - t["value"]) < 3 * x["uncertainty"], (x, t)
+assert "angle_random_walk" not in f and "rate_random_walk" not in f
+assert f["velocity_random_walk_density"]["unit"] == "m/s^2/sqrt(Hz)"
+PY
+# Velocity increments in a text file, read back through its time column.
+expect_ok simulate_accel_increments -- "$gyrolab" simulate-noise --instrument accel --data velocity-increment --units m/s --output "$work/dv.csv" --rate-hz 100 --samples 200000 --vrw 0.05 --seed 2
+head -2 "$work/dv.csv" | grep -q "^time_s,velocity_increment_m_per_s$" || { echo "FAIL dv.csv header"; failures=$((failures + 1)); }
+expect_ok allan_fit_increments -- "$gyrolab" allan --input "$work/dv.csv" --data velocity-increment --units m/s --fit --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+f = {x["name"]: x for x in json.load(open(sys.argv[1]))["figures"]}
+n = f["velocity_random_walk"]
+assert n["unit"] == "m/s/sqrt(h)" and abs(n["value"] - 0.05) < 3 * n["uncertainty"], n
+PY
+# Gauss-Markov term: σ and correlation time recovered within 3σ.
+expect_ok simulate_gauss_markov -- "$gyrolab" simulate-noise --output "$work/gm.f64" --format f64 --rate-hz 100 --samples 500000 --arw 0.005 --markov-sigma 0.05 --markov-time 20 --seed 3
+expect_ok allan_fit_gauss_markov -- "$gyrolab" allan --input "$work/gm.f64" --format f64 --data rate --units deg/h --rate-hz 100 --fit --fit-terms n,gm --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+assert doc["fit"]["terms"] == ["angle_random_walk", "gauss_markov"], doc["fit"]
+for name, truth, unit in (("angle_random_walk", 0.005, "deg/sqrt(h)"), ("markov_sigma", 0.05, "deg/h"),
+                          ("markov_correlation_time", 20.0, "s")):
+    x = f[name]
+    assert x["unit"] == unit and abs(x["value"] - truth) < 3 * x["uncertainty"], x
+PY
+# Sinusoid: amplitude and frequency (their stated uncertainty omits the noise × sinusoid
+# cross-term of the library's covariance, so the check is relative: 2 % and 1 %).
+expect_ok simulate_sinusoid -- "$gyrolab" simulate-noise --output "$work/sin.f64" --format f64 --rate-hz 10 --samples 200000 --arw 0.0005 --sinusoid-amplitude 0.1 --sinusoid-frequency 0.01 --seed 1
+expect_ok allan_fit_sinusoid -- "$gyrolab" allan --input "$work/sin.f64" --format f64 --data rate --units deg/h --rate-hz 10 --fit --fit-terms n,sin --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+f = {x["name"]: x for x in json.load(open(sys.argv[1]))["figures"]}
+a, fr = f["sinusoid_amplitude"], f["sinusoid_frequency"]
+assert a["unit"] == "deg/h" and abs(a["value"] / 0.1 - 1) < 0.02, a
+assert fr["unit"] == "Hz" and abs(fr["value"] / 0.01 - 1) < 0.01 and fr["uncertainty"] > 0, fr
+PY
+expect_fail fit_unknown_term "--fit-terms: unknown noise term 'x'" -- "$gyrolab" allan --input "$work/gm.f64" --format f64 --data rate --units deg/h --rate-hz 100 --fit --fit-terms n,x --out "$work/out"
+expect_fail fit_repeated_term "'arw' names the angle_random_walk term a second time" -- "$gyrolab" allan --input "$work/gm.f64" --format f64 --data rate --units deg/h --rate-hz 100 --fit --fit-terms n,arw --out "$work/out"
+expect_fail fit_terms_need_fit "--fit-terms requires --fit" -- "$gyrolab" allan --input "$work/gm.f64" --format f64 --data rate --units deg/h --rate-hz 100 --fit-terms n,gm --out "$work/out"
+expect_fail fit_markov_time_needs_gm "add gm to --fit-terms" -- "$gyrolab" allan --input "$work/gm.f64" --format f64 --data rate --units deg/h --rate-hz 100 --fit --fit-markov-time 20 --out "$work/out"
+expect_fail fit_unknown_selection "--fit-selection" -- "$gyrolab" allan --input "$work/gm.f64" --format f64 --data rate --units deg/h --rate-hz 100 --fit --fit-selection aic --out "$work/out"
+expect_fail simulate_gyro_term_on_accel "--arw is a gyro term" -- "$gyrolab" simulate-noise --instrument accel --output "$work/out/x.f64" --rate-hz 100 --samples 100 --arw 0.1
+expect_fail simulate_accel_term_on_gyro "--vrw is an accelerometer term" -- "$gyrolab" simulate-noise --output "$work/out/x.f64" --rate-hz 100 --samples 100 --vrw 0.1
+expect_fail simulate_accel_wrong_unit "--units deg/h: measures another quantity" -- "$gyrolab" simulate-noise --instrument accel --units deg/h --output "$work/out/x.f64" --rate-hz 100 --samples 100
+expect_fail simulate_accel_wrong_data "--data rate: an accelerometer" -- "$gyrolab" simulate-noise --instrument accel --data rate --output "$work/out/x.f64" --rate-hz 100 --samples 100
+expect_fail simulate_unknown_instrument "--instrument" -- "$gyrolab" simulate-noise --instrument laser --output "$work/out/x.f64" --rate-hz 100 --samples 100
+expect_fail simulate_negative_coefficient "--vrw -0.1: noise coefficients must be finite and >= 0" -- "$gyrolab" simulate-noise --instrument accel --vrw -0.1 --output "$work/out/x.f64" --rate-hz 100 --samples 100
+expect_fail simulate_two_accel_walks "acceleration random walk once" -- "$gyrolab" simulate-noise --instrument accel --acceleration-random-walk 1 --acceleration-random-walk-ug 1 --output "$work/out/x.f64" --rate-hz 100 --samples 100
+
+# --- test records as analysis input (issue 3) -------------------------------------------------
+# The six-position record of run_short_json: segment 3 (position 3) of the torquer current,
+# times 0.6 deg/h/mA, equals the same samples given as a text file (to rounding: the record
+# holds amperes, the text milliamperes).
+record="$work/run/record.csv"
+python3 - "$record" "$work/position3.csv" <<'PY'
+import sys
+lines = [l for l in open(sys.argv[1]) if not l.startswith("#")]
+cols = lines[0].strip().split(",")
+p, c, t = cols.index("position"), cols.index("current_mA"), cols.index("time_s")
+with open(sys.argv[2], "w") as f:
+    f.write("time_s,current_mA\n")
+    for l in lines[1:]:
+        cells = l.strip().split(",")
+        if cells[p] == "3":
+            f.write(f"{cells[t]},{cells[c]}\n")
+PY
+expect_ok allan_record -- "$gyrolab" allan --input "$record" --format record --channel torquer_current --scale-factor 0.6 --record-segment 3 --data rate --units deg/h --stats oadev,mdev,totdev --json
+cp "$work/stdout" "$work/allan_record.json"
+expect_ok allan_record_as_text -- "$gyrolab" allan --input "$work/position3.csv" --column current_mA --scale 0.6 --data rate --units deg/h --stats oadev,mdev,totdev --json
+python3 - "$work/allan_record.json" "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+a, b = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert a["points"] == b["points"] == 201 and abs(a["tau0_s"] - 0.1) < 1e-12, (a["points"], a["tau0_s"])
+assert abs(a["tau0_s"] / b["tau0_s"] - 1) < 1e-12
+for key in ("oadev", "mdev", "totdev"):
+    sa, sb = a["statistics"][key], b["statistics"][key]
+    assert sa["tau_s"] == sb["tau_s"] and sa["terms"] == sb["terms"], key
+    for x, y in zip(sa["deviation"], sb["deviation"]):
+        assert abs(x / y - 1) < 1e-12, (key, x, y)
+PY
+expect_ok drift_record -- "$gyrolab" drift --input "$record" --format record --channel torquer_current --scale-factor 0.6 --record-segment 3 --data rate --units deg/h --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, math, sys
+f = {x["name"]: x for x in json.load(open(sys.argv[1]))["figures"]}
+# Position 3 (IA Up) senses the vertical earth rate, 15.041 sin(40.88°) = 9.844 deg/h.
+up = 7.292115e-5 * 180 / math.pi * 3600 * math.sin(math.radians(40.88))
+assert f["mean"]["unit"] == "deg/h" and abs(f["mean"]["value"] - up) < 0.1, f["mean"]
+PY
+expect_ok psd_record -- "$gyrolab" psd --input "$record" --format record --channel true_random_drift --data rate --units rad/s --output-units deg/h --record-segment 2 --segment 64
+expect_fail record_no_channel "no channel 'nope'; readout channels: torquer_current" -- "$gyrolab" allan --input "$record" --format record --channel nope --data rate --units deg/h --out "$work/out"
+expect_fail record_channel_missing "needs --channel" -- "$gyrolab" allan --input "$record" --format record --data rate --units deg/h --out "$work/out"
+expect_fail record_current_without_factor "current \(A\); give --scale-factor" -- "$gyrolab" drift --input "$record" --format record --channel torquer_current --record-segment 1 --data rate --units deg/h --out "$work/out"
+expect_fail record_units_not_declared "--units is required" -- "$gyrolab" allan --input "$record" --format record --channel torquer_current --scale-factor 0.6 --data rate --out "$work/out"
+expect_fail record_truth_not_si "declare --units rad/s" -- "$gyrolab" allan --input "$record" --format record --channel true_random_drift --record-segment 1 --data rate --units deg/h --out "$work/out"
+expect_fail record_factor_on_si "holds SI values already" -- "$gyrolab" psd --input "$record" --format record --channel true_random_drift --scale-factor 2 --data rate --units rad/s --out "$work/out"
+expect_fail record_segment_range "--record-segment 9: the record has 6 segment" -- "$gyrolab" allan --input "$record" --format record --channel torquer_current --scale-factor 0.6 --record-segment 9 --data rate --units deg/h --out "$work/out"
+expect_fail record_gaps "gap.*--record-segment N" -- "$gyrolab" allan --input "$record" --format record --channel torquer_current --scale-factor 0.6 --data rate --units deg/h --out "$work/out"
+expect_fail record_options_need_format "add --format record" -- "$gyrolab" allan --input "$record" --channel torquer_current --data rate --units deg/h --out "$work/out"
+expect_fail record_with_column "not --column" -- "$gyrolab" allan --input "$record" --format record --column current_mA --data rate --units deg/h --out "$work/out"
+
+# --- drift-signature diagnosis (fig 22-28) -------------------------------------------------------
+# Three one-hour cycles at 1 Hz: the normal curve, white noise, and a mass shift once per cycle.
+python3 - "$work/shift.csv" "$work/short.csv" <<'PY'
+import math, random, sys
+random.seed(4)
+rows = []
+for i in range(3 * 3600):
+    theta = 2 * math.pi * i / 3600.0
+    phase = math.degrees(theta) % 360
+    step = 0.005 if 100 <= phase < 280 else -0.005
+    rows.append(0.05 + 0.1 * math.sin(theta) + step + random.gauss(0, 0.002))
+with open(sys.argv[1], "w") as f:
+    f.write("rate_deg_per_h\n" + "\n".join(f"{r:.7f}" for r in rows) + "\n")
+with open(sys.argv[2], "w") as f:
+    f.write("rate_deg_per_h\n" + "\n".join(f"{r:.7f}" for r in rows[:5000]) + "\n")
+PY
+expect_ok drift_signature -- "$gyrolab" drift --input "$work/shift.csv" --data rate --units deg/h --rate-hz 1 --signature-cycle 3600 --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+faults = [f["fault"] for f in doc["runs"][0]["signature"]["findings"]]
+assert faults == ["mass-shift"], faults
+PY
+expect_fail signature_short_record "two whole cycles" -- "$gyrolab" drift --input "$work/short.csv" --data rate --units deg/h --rate-hz 1 --signature-cycle 3600 --out "$work/out"
+expect_fail signature_needs_cycle "need --signature-cycle" -- "$gyrolab" drift --input "$work/shift.csv" --data rate --units deg/h --rate-hz 1 --slew-period 600 --out "$work/out"
+
+# --- tumble test ------------------------------------------------------------------------------
+expect_ok tumble_run -- "$gyrolab" run "$src/tests/cli/short_tumble.toml" --json --out "$work/tumble"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+for name in ("R", "MU_IA", "MU_SA", "S_IS", "K_check"):
+    assert "truth" in f[name], name
+PY
+tcsv="$work/tumble/record.csv"
+expect_ok tumble_reduce -- "$gyrolab" reduce tumble --input "$tcsv" --scale-factor 0.6 --json
+# Revolution 1 without its last 30 samples; revolution 1 removed; no axis stated.
+awk -F, 'BEGIN{n=0} /^[0-9]/ && $2==1 {n++; if (n>270) next} {print}' "$tcsv" >"$work/tumble_short.csv"
+expect_fail tumble_not_whole "tumble_short.csv.*must cover 360" -- "$gyrolab" reduce tumble --input "$work/tumble_short.csv" --scale-factor 0.6 --out "$work/out"
+awk -F, '!(/^[0-9]/ && $2==1)' "$tcsv" >"$work/tumble_missing.csv"
+expect_fail tumble_missing_rev "revolution \(or step\) 1 is missing" -- "$gyrolab" reduce tumble --input "$work/tumble_missing.csv" --scale-factor 0.6 --out "$work/out"
+sed 's/^# procedure = .*/# procedure = tumble/' "$tcsv" >"$work/tumble_noaxis.csv"
+expect_fail tumble_no_axis "tumble-polar.*--axis" -- "$gyrolab" reduce tumble --input "$work/tumble_noaxis.csv" --scale-factor 0.6 --out "$work/out"
+expect_ok tumble_axis_given -- "$gyrolab" reduce tumble --input "$work/tumble_noaxis.csv" --scale-factor 0.6 --axis equatorial
+expect_fail tumble_no_angle "table_angle" -- "$gyrolab" reduce tumble --input "$example" --latitude 40.88 --scale-factor 0.6 --axis polar --out "$work/out"
+
+# --- rate-table tests ---------------------------------------------------------------------------
+rt_example="$src/examples/data/rate_table_record.csv"
+expect_ok rate_table_reduce -- "$gyrolab" reduce rate-table --input "$rt_example" --latitude 40.88 --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+assert doc["command"] == "reduce rate-table", doc["command"]
+assert abs(f["K"]["value"] - 0.6) < 0.001 and f["K"]["unit"] == "deg/h/mA", f["K"]
+assert abs(f["input_limit_CCW"]["value"] - 230) < 1e-9, f["input_limit_CCW"]
+assert abs(f["input_limit_CW"]["value"] - 250) < 1e-9, f["input_limit_CW"]
+assert len(doc["details"]["ladder"]) == 21
+PY
+expect_ok rate_table_run -- "$gyrolab" run "$src/tests/cli/short_rate_table.toml" --json --out "$work/rtrun"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+assert abs(f["K"]["value"] - f["K"]["truth"]) < 3 * f["K"]["uncertainty"] + 1e-6, f["K"]
+PY
+expect_ok rate_table_reduce_simulated -- "$gyrolab" reduce rate-table --input "$work/rtrun/record.csv" --latitude 40.88
+awk -F, 'BEGIN{OFS=","} /^[0-9]/ && $2 == 1006 {$5 = 400} {print}' "$rt_example" >"$work/rt_beyond.csv"
+expect_fail rate_table_beyond_capture "rt_beyond.csv.*position 1006.*outside the gyro's capture range" -- "$gyrolab" reduce rate-table --input "$work/rt_beyond.csv" --latitude 40.88 --out "$work/out"
+sed 's/readout_table_rate_deg_per_h/table_rate/' "$rt_example" >"$work/rt_norate.csv"
+expect_fail rate_table_no_rate_channel "table_rate_rad_per_s" -- "$gyrolab" reduce rate-table --input "$work/rt_norate.csv" --latitude 40.88 --out "$work/out"
+awk -F, 'BEGIN{OFS=","} /^[0-9]/ && $2 == 2002 {$2 = 7} {print}' "$rt_example" >"$work/rt_code.csv"
+expect_fail rate_table_bad_position "rt_code.csv.*position 7.*1000·series" -- "$gyrolab" reduce rate-table --input "$work/rt_code.csv" --latitude 40.88 --out "$work/out"
+awk -F, 'BEGIN{OFS=","} !(/^[0-9]/ && $2 == 2017) {print}' "$rt_example" >"$work/rt_series.csv"
+expect_fail rate_table_step_series "rt_series.csv.*threshold series has 16 segments" -- "$gyrolab" reduce rate-table --input "$work/rt_series.csv" --latitude 40.88 --out "$work/out"
+sed 's/ladder_deg_per_h = \[50, 100, 200\]/ladder_deg_per_h = [50, 100, 300]/' "$src/tests/cli/short_rate_table.toml" >"$work/rt_range.toml"
+expect_fail rate_table_scenario_range "rt_range.toml:[0-9]+:[0-9]+: procedure.ladder_deg_per_h: .*capture range" -- "$gyrolab" run "$work/rt_range.toml" --out "$work/out"
+
+# --- drift runs and vibration (docs/drift-runs.md, docs/error-mechanisms.md) -------------------
+printf '[scenario]\nprocedure = "drift-run"\nseed = 2\n[drift_run]\nruns = 2\nrun_h = 0.5\nsample_rate_hz = 10.0\nkeep_record = true\n' >"$work/drift_run.toml"
+expect_ok drift_run_json -- "$gyrolab" run "$work/drift_run.toml" --json --out "$work/drun"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+for name in ("drift_mean", "drift_sigma", "day_to_day_sigma", "angle_random_walk"):
+    assert "truth" in f[name], name
+m = f["drift_mean"]
+assert abs(m["value"] - m["truth"]) < 4 * m["uncertainty"], m
+PY
+expect_ok reduce_drift_run -- "$gyrolab" reduce drift-run --input "$work/drun/record.csv" --latitude 40.88 --scale-factor 0.6 --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+assert doc["command"] == "reduce drift-run"
+assert {x["name"] for x in doc["figures"]} >= {"drift_mean", "drift_sigma", "day_to_day_sigma"}
+PY
+python3 - "$work/drun/record.csv" "$work/drift_gap.csv" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().splitlines(keepends=True)
+data = [i for i, l in enumerate(lines) if l[:1].isdigit()]
+del lines[data[100]]
+open(sys.argv[2], "w").writelines(lines)
+PY
+expect_fail drift_run_gap "drift_gap.csv.*unequal sample spacing" -- "$gyrolab" reduce drift-run --input "$work/drift_gap.csv" --latitude 40.88 --scale-factor 0.6 --out "$work/out"
+printf '[scenario]\nprocedure = "drift-run"\n[drift_run]\nia = "up"\noa = "up"\n' >"$work/drift_axes.toml"
+expect_fail drift_run_axes "drift_axes.toml:5:.*perpendicular" -- "$gyrolab" run "$work/drift_axes.toml" --out "$work/out"
+expect_ok vibration_json -- "$gyrolab" run "$src/scenarios/vibration.toml" --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+for name in ("static_anisoelastic_drift", "sine_anisoelastic_drift", "random_anisoelastic_drift",
+             "rectified_drift", "rectified_drift_eq77"):
+    assert abs(f[name]["value"] - f[name]["truth"]) <= 3e-3 * abs(f[name]["truth"]), f[name]
+PY
+printf '[scenario]\nprocedure = "vibration"\n[vibration]\npsd = "20:0.04"\n' >"$work/psd.toml"
+expect_fail vibration_psd "psd.toml:4:.*two points" -- "$gyrolab" run "$work/psd.toml" --out "$work/out"
+
+# --- rate gyro dynamic tests (docs/dynamic-tests.md) ------------------------------------------
+expect_ok run_step_response -- "$gyrolab" run "$src/scenarios/step_response.toml" --json --out "$work/step"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+for name in ["M_p", "zeta", "f_n", "t_90", "S_step"]:
+    assert f[name].get("truth") is not None, name
+    assert abs(f[name]["value"] - f[name]["truth"]) < 4 * f[name]["uncertainty"] + 0.005 * abs(f[name]["truth"]), f[name]
+PY
+expect_ok reduce_step_record -- "$gyrolab" reduce step-response --input "$work/step/record.csv" --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+assert doc["command"] == "reduce step-response"
+assert abs({x["name"]: x for x in doc["figures"]}["zeta"]["value"] - 0.5) < 0.01
+PY
+expect_fail reduce_frequency_two_segments "record.csv: the frequency response needs at least 3 test frequencies" -- \
+  "$gyrolab" reduce frequency-response --input "$work/step/record.csv" --out "$work/out"
+printf '# gyrolab_record = 1\ntime_s,position,ia,oa,readout_table_rate_deg_per_s,readout_pickoff_voltage_V\n' >"$work/nostep.csv"
+for k in 0 1 2 3 4 5 6 7; do echo "0.$k,1,Up,N,10,0.$k" >>"$work/nostep.csv"; done
+expect_fail reduce_step_without_step "nostep.csv: the table rate does not step" -- \
+  "$gyrolab" reduce step-response --input "$work/nostep.csv" --out "$work/out"
+printf '[scenario]\nprocedure = "frequency-response"\n[procedure]\nrate_amplitude_deg_per_s = 90\n' >"$work/stops.toml"
+expect_fail run_rate_beyond_stops "stops.toml:4:[0-9]+: procedure.rate_amplitude_deg_per_s: 90 deg/s reaches the gyro's stops" -- \
+  "$gyrolab" run "$work/stops.toml" --out "$work/out"
+
+# --- servo table: six-position servo test and torquer linearity (docs/servo-test.md) ----------
+expect_ok servo_run -- "$gyrolab" run "$src/scenarios/servo_test.toml" --seed 3 --json --out "$work/servo"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+for name in ("MU_IA", "MU_SA", "R_IAV", "R_SAVN", "R_SAVS"):
+    assert f[name]["truth"] is not None, name
+PY
+expect_ok servo_reduce -- "$gyrolab" reduce servo-test --input "$work/servo/record.csv" --precise-angle 0.01 --json
+grep -q '"MU_SA"' "$work/stdout" || { echo "FAIL servo_reduce figures"; failures=$((failures + 1)); }
+# A series without position 3 (code 23), and a precise angle the table never turned through.
+grep -v '^[^,]*,23,' "$work/servo/record.csv" >"$work/servo_missing.csv"
+expect_fail servo_missing_position "servo_missing.csv.*series 2 has no position 3" -- "$gyrolab" reduce servo-test --input "$work/servo_missing.csv" --precise-angle 0.01 --out "$work/out"
+expect_fail servo_angle_too_large "record longer or use a smaller precise_angle" -- "$gyrolab" reduce servo-test --input "$work/servo/record.csv" --precise-angle 1 --out "$work/out"
+expect_fail servo_no_angle "precise-angle is required" -- "$gyrolab" reduce servo-test --input "$work/servo/record.csv" --out "$work/out"
+expect_ok torquer_run -- "$gyrolab" run "$src/scenarios/torquer_linearity.toml" --json --out "$work/torquer"
+expect_ok torquer_reduce -- "$gyrolab" reduce torquer-linearity --input "$work/torquer/record.csv" --json
+grep -q '"k3"' "$work/stdout" || { echo "FAIL torquer_reduce figures"; failures=$((failures + 1)); }
+# Level 3 (i0 − 5 mA) removed: level 2 (i0 + 5 mA) has no partner.
+grep -v '^[^,]*,3,' "$work/torquer/record.csv" >"$work/torquer_unpaired.csv"
+expect_fail torquer_unpaired "torquer_unpaired.csv.*no partner" -- "$gyrolab" reduce torquer-linearity --input "$work/torquer_unpaired.csv" --out "$work/out"
+printf '[scenario]\nprocedure = "six-position-servo"\n[procedure]\nseries = 12\n' >"$work/servo_bad.toml"
+expect_fail servo_scenario_range "servo_bad.toml:4.*series.*1-9" -- "$gyrolab" run "$work/servo_bad.toml" --out "$work/out"
+
+# --- fault-signature scenario -----------------------------------------------------------------
+expect_ok fault_signature_run -- "$gyrolab" run "$src/scenarios/fault_signature.toml" --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+for f in doc["figures"]:
+    if f["name"].endswith("_detected"):
+        assert f["value"] == f["truth"], f
+assert [x["fault"] for x in doc["findings"]] == ["mass-shift"], doc["findings"]
+PY
+printf '[scenario]\nprocedure = "fault-signature"\n[procedure]\ncycles = 1\n' >"$work/fs.toml"
+expect_fail fault_signature_cycles "fs.toml:4:.*cycles.*between 2 and 100" -- "$gyrolab" run "$work/fs.toml" --out "$work/out"
+
+expect_fail allan_record_stream "a test record \(--format record\) is read whole, not streamed" -- "$gyrolab" allan --input "$record" --format record --channel torquer_current --scale-factor 0.6 --record-segment 3 --data rate --units deg/h --stream --out "$work/out"
+expect_ok allan_record_memory_limit -- "$gyrolab" allan --input "$record" --format record --channel torquer_current --scale-factor 0.6 --record-segment 3 --data rate --units deg/h --memory-limit 64 --json
+# --- allan, streamed (out of core) -----------------------------------------------------------
+# The same statistics bit for bit as in memory, for text (τ0 from the time column) and f64, in
+# chunks of a few lines; no scratch file left behind; errors with the file line of a late chunk.
+mkdir -p "$work/scratch"
+same_statistics() {  # NAME memory.json streamed.json
+  python3 - "$2" "$3" <<'PY' || { echo "FAIL $1: statistics differ"; failures=$((failures + 1)); }
+import json, sys
+m, s = (json.load(open(p)) for p in sys.argv[1:3])
+assert m["streamed"] is False and s["streamed"] is True, (m["streamed"], s["streamed"])
+for d in (m, s):
+    del d["streamed"]
+assert m == s
+PY
+}
+stats=adev,oadev,mdev,tdev,hdev,ohdev,totdev,mtotdev,htotdev,theo1
+expect_ok allan_text_memory -- "$gyrolab" allan --input "$work/drift.csv" --data rate --units deg/h --stats $stats --json
+cp "$work/stdout" "$work/memory.json"
+expect_ok allan_text_streamed -- "$gyrolab" allan --input "$work/drift.csv" --data rate --units deg/h --stats $stats --json --stream --chunk-size 100 --scratch-dir "$work/scratch"
+same_statistics allan_text_streamed "$work/memory.json" "$work/stdout"
+"$gyrolab" simulate-noise --output "$work/noise.f64" --format f64 --rate-hz 100 --samples 200000 --arw 0.01 --rrw 0.5 --seed 5 >/dev/null
+expect_ok allan_f64_memory -- "$gyrolab" allan --input "$work/noise.f64" --format f64 --data rate --units deg/h --rate-hz 100 --stats oadev,mdev,totdev --fit --json
+cp "$work/stdout" "$work/memory.json"
+# --memory-limit below the file's needs switches to the streamed path by itself.
+expect_ok allan_f64_auto_streamed -- "$gyrolab" allan --input "$work/noise.f64" --format f64 --data rate --units deg/h --rate-hz 100 --stats oadev,mdev,totdev --fit --json --memory-limit 1M --chunk-size 4k --scratch-dir "$work/scratch"
+same_statistics allan_f64_auto_streamed "$work/memory.json" "$work/stdout"
+expect_fail allan_stream_text_cell "text_cell.csv:50: column 'rate_deg_per_h' holds 'oops'" -- "$gyrolab" allan --input "$work/text_cell.csv" --data rate --units deg/h --stream --chunk-size 64 --scratch-dir "$work/scratch" --out "$work/out"
+expect_fail allan_stream_gap "gap.csv.*gap" -- "$gyrolab" allan --input "$work/gap.csv" --data rate --units deg/h --stream --chunk-size 64 --scratch-dir "$work/scratch" --out "$work/out"
+expect_fail allan_stream_scratch "scratch directory $work/nope" -- "$gyrolab" allan --input "$work/drift.csv" --data rate --units deg/h --stream --scratch-dir "$work/nope" --out "$work/out"
+# Bounded memory: 1e7 i32 samples (40 MB; ~400 MB of samples, rates, x and prefix sums in
+# memory) under a 64 MiB limit on the data segment (RLIMIT_DATA counts heap and private
+# anonymous memory, not shared file mappings): the streamed path runs and matches the
+# in-memory one, which cannot allocate. Skipped where even --version does not fit (sanitizers).
+head -c 40000000 /dev/urandom >"$work/counts.i32"
+if (ulimit -d 65536 && "$gyrolab" --version >/dev/null 2>&1); then
+  expect_ok allan_i32_memory -- "$gyrolab" allan --input "$work/counts.i32" --format i32 --scale 1e-3 --data increment --units arcsec --rate-hz 400 --stats oadev,mdev --json
+  cp "$work/stdout" "$work/memory.json"
+  expect_ok allan_i32_streamed_in_64MiB -- bash -c "ulimit -d 65536 && exec \"\$0\" \"\$@\"" "$gyrolab" allan --input "$work/counts.i32" --format i32 --scale 1e-3 --data increment --units arcsec --rate-hz 400 --stats oadev,mdev --json --stream --scratch-dir "$work/scratch"
+  same_statistics allan_i32_streamed_in_64MiB "$work/memory.json" "$work/stdout"
+  if (ulimit -d 65536 && "$gyrolab" allan --input "$work/counts.i32" --format i32 --scale 1e-3 --data increment --units arcsec --rate-hz 400 --stats oadev,mdev >/dev/null 2>&1); then
+    echo "FAIL allan_i32_memory_in_64MiB: the in-memory path fit in 64 MiB, so the limit proves nothing"
+    failures=$((failures + 1))
+  fi
+else
+  echo "skip allan_i32_streamed_in_64MiB: the program does not start under ulimit -d"
+fi
+rm -f "$work/counts.i32" "$work/noise.f64"
+if [[ -n "$(ls -A "$work/scratch")" ]]; then
+  echo "FAIL allan_stream: scratch files left: $(ls "$work/scratch")"; failures=$((failures + 1))
+fi
 
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

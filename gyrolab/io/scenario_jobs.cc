@@ -1,0 +1,105 @@
+#include "gyrolab/io/scenario_jobs.h"
+
+#include <fmt/format.h>
+
+#include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
+#include "gyrolab/io/acceptance_job.h"
+#include "gyrolab/io/drift_run_job.h"
+#include "gyrolab/io/dynamic_test_run.h"
+#include "gyrolab/io/fault_signature_job.h"
+#include "gyrolab/io/population_job.h"
+#include "gyrolab/io/rate_table_job.h"
+#include "gyrolab/io/scenario_sections.h"
+#include "gyrolab/io/servo_test_job.h"
+#include "gyrolab/io/six_position_job.h"
+#include "gyrolab/io/six_position_scenario.h"
+#include "gyrolab/io/tumble_job.h"
+#include "gyrolab/io/vibration_job.h"
+
+namespace gyrolab::io {
+namespace {
+
+JobOutput SixPositionOutput(SixPositionScenario scenario, std::optional<std::uint64_t> seed) {
+  if (seed) scenario.seed = *seed;
+  SixPositionJobResult result = RunSixPositionJob(scenario);
+  JobOutput out;
+  out.name = scenario.name;
+  out.procedure = result.record.procedure;
+  out.seed = scenario.seed;
+  out.figures = std::move(result.figures);
+  out.notes = result.reduction.quality_flags;
+  out.summary =
+      fmt::format("site latitude {:.4f}°, seed {}, {} samples in {} positions",
+                  (scenario.stand.site.latitude_rad * units::rad).in(units::deg), scenario.seed,
+                  result.record.time_s.size(), result.record.segments.size());
+  out.record = std::move(result.record);
+  return out;
+}
+
+JobOutput RunSixPosition(std::string_view text, const std::string& source,
+                         std::optional<std::uint64_t> seed) {
+  return SixPositionOutput(ParseSixPositionScenario(text, source), seed);
+}
+
+constexpr ScenarioJob kJobs[] = {
+    {"six-position-rate", "six-position rate test of a floated rate-integrating gyro (p. 15)",
+     &RunSixPosition},
+    {"gyro-acceptance", "acceptance test of one gyro: rate, tumble, rate-table, drift runs",
+     &RunAcceptanceJob},
+    {"fault-signature", "faults of fig 22-28 injected into a tumbling gyro and diagnosed",
+     &RunFaultSignatureJob},
+    {"gyro-population", "a lot of gyros through rate tests and drift runs: fig 17's table",
+     &RunPopulationJob},
+    {"tumble", "tumble test: harmonic drift coefficients, polar and equatorial axis",
+     &RunTumbleScenarioText},
+    {"rate-table", "rate-table tests: scale factor, non-linearity, asymmetry, threshold, limits",
+     &RunRateTableScenario},
+    {"drift-run", "drift runs with cold restarts: handbook statistics and Allan noise terms",
+     &RunDriftRunScenario},
+    {"vibration", "anisoelastic and rectified drift on a shaker (pp. 33-35)",
+     &RunVibrationScenario},
+    {"frequency-response", kFrequencyResponseDescription, &RunFrequencyResponseScenario},
+    {"step-response", kStepResponseDescription, &RunStepResponseScenario},
+    {"six-position-servo", "six-position servo test on a servo table (pp. 13-14)",
+     &RunServoTestScenario},
+    {"torquer-linearity", "torquer linearity by the servo-table method (p. 11)",
+     &RunTorquerLinearityScenario},
+};
+
+std::string KnownProcedures() {
+  std::string list;
+  for (const ScenarioJob& job : kJobs) {
+    if (!list.empty()) list += ", ";
+    list += std::string(job.procedure);
+  }
+  return list;
+}
+
+}  // namespace
+
+std::span<const ScenarioJob> ScenarioJobs() { return kJobs; }
+
+JobOutput RunScenarioText(std::string_view text, const std::string& source,
+                          std::optional<std::uint64_t> seed) {
+  const toml::table root = ParseToml(text, source);
+  const std::string procedure = ScenarioProcedure(root);
+  TomlTableReader top(&root, "", source);
+  // Version-1 scenario files may omit the procedure: they are six-position rate tests.
+  const std::string name = procedure.empty() ? std::string(kJobs[0].procedure) : procedure;
+  for (const ScenarioJob& job : kJobs) {
+    if (job.procedure == name) return job.run(text, source, seed);
+  }
+  throw ConfigError(top.Table("scenario").Where("procedure") + "scenario.procedure: unknown '" +
+                    procedure + "' (known: " + KnownProcedures() + ")");
+}
+
+JobOutput RunScenarioFile(const std::string& path, std::optional<std::uint64_t> seed) {
+  return RunScenarioText(ReadScenarioText(path), path, seed);
+}
+
+JobOutput RunDefaultJob(std::optional<std::uint64_t> seed) {
+  return AcceptanceOutput(DefaultAcceptanceScenario(), seed);
+}
+
+}  // namespace gyrolab::io

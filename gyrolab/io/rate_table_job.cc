@@ -8,6 +8,7 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/instruments/gyro/captured_gyro.h"
+#include "gyrolab/instruments/gyro/error_mechanisms.h"
 #include "gyrolab/lab/rig.h"
 #include "gyrolab/procedures/run.h"
 
@@ -36,24 +37,67 @@ const records::Channel& Truth(const records::TestRecord& r, const std::string& n
   throw InputError("rate-table job: truth channel '" + name + "' missing");
 }
 
+// Pivot stiction, quasi-statically: the indicated rate K(i + k3 i³) is a play operator of
+// half-width w = M_s/H on the sensed rate (docs/rate-table-tests.md). The large ladder steps
+// overshoot the band (the loop's ≈ 0.1 % overshoot of a 25 °/h step exceeds 2w), leaving the
+// float at rest anywhere inside it, so each threshold/resolution series starts the operator
+// from the float's observed rest point (its first recorded current); its small steps
+// (overshoot ≪ w) then follow the operator. Other samples keep the stiction-free current.
+void ApplyStiction(const RateTableScenario& s, const records::TestRecord& record,
+                   const std::vector<double>& sensed, records::Channel& ideal) {
+  const auto& g = s.gyro;
+  const double half_width = g.mechanisms.stiction_torque / g.AngularMomentum();
+  const std::vector<double>* measured = nullptr;
+  for (const auto& c : record.readouts)
+    if (c.quantity == s.reduction.current_channel) measured = &c.values;
+  int series = 0;
+  double indicated = 0.0;
+  for (const auto& segment : record.segments) {
+    const int code = segment.position / reduction::kRateTableSeriesStride;
+    const bool steps = code == static_cast<int>(reduction::RateTableSeries::kThreshold) ||
+                       code == static_cast<int>(reduction::RateTableSeries::kResolution);
+    if (!steps) {
+      series = 0;
+      continue;
+    }
+    if (code != series && segment.end > segment.begin) {
+      const double i0 = (*measured)[segment.begin];
+      indicated = g.RateScaleFactor() * (i0 + g.torquer_cubic_nonlinearity * i0 * i0 * i0);
+      series = code;
+    }
+    for (std::size_t k = segment.begin; k < segment.end; ++k) {
+      indicated = instruments::StictionIndicatedRate(indicated, sensed[k], half_width);
+      ideal.values[k] = SteadyCurrent(g, indicated);
+    }
+  }
+}
+
 void AttachTruth(const RateTableScenario& s, const records::TestRecord& record, Figures& figures) {
   const auto& g = s.gyro;
   records::TestRecord ideal = record;
   const auto& w = Truth(record, "true_input_rate").values;
   const auto& ai = Truth(record, "true_specific_force_ia").values;
   const auto& as = Truth(record, "true_specific_force_sa").values;
+  std::vector<double> sensed(w.size());
+  for (std::size_t k = 0; k < w.size(); ++k)
+    sensed[k] = w[k] + g.fixed_drift - g.mass_unbalance_sa * ai[k] + g.mass_unbalance_ia * as[k] +
+                g.anisoelastic * ai[k] * as[k];
   for (auto& channel : ideal.readouts) {
     if (channel.quantity != s.reduction.current_channel) continue;
-    for (std::size_t k = 0; k < channel.values.size(); ++k) {
-      const double sensed = w[k] + g.fixed_drift - g.mass_unbalance_sa * ai[k] +
-                            g.mass_unbalance_ia * as[k] + g.anisoelastic * ai[k] * as[k];
-      channel.values[k] = SteadyCurrent(g, sensed);
-    }
+    for (std::size_t k = 0; k < channel.values.size(); ++k)
+      channel.values[k] = SteadyCurrent(g, sensed[k]);
+    if (g.mechanisms.StictionActive()) ApplyStiction(s, record, sensed, channel);
   }
-  const Figures truth = reduction::ReduceRateTableTest(ideal, s.reduction).ToFigures();
+  // Threshold and resolution: the ideal record reduced by the same rule. A step that only
+  // moves the float from one edge of the band to the other gives exactly half its expected
+  // output (the before and after baselines differ by it): counted passed (the rule is ≥ 50 %),
+  // with a margin against rounding. The ladder figures' truth is the stiction-free gyro's
+  // (each ladder point rests within ±w of it).
+  reduction::RateTableOptions ideal_options = s.reduction;
+  ideal_options.threshold_fraction -= 1e-6;
+  const Figures truth = reduction::ReduceRateTableTest(ideal, ideal_options).ToFigures();
   const double dph = u::deg_per_h.si();
   for (Figure& f : figures) {
-    if (f.name == "threshold" || f.name == "resolution") continue;
     if (f.name == "input_limit_CCW") {
       f.truth = CaptureRange(s, +1) / dph;
       continue;
@@ -119,6 +163,12 @@ JobOutput RunRateTableScenario(std::string_view text, const std::string& source,
   out.seed = scenario.seed;
   out.figures = std::move(result.figures);
   out.notes = result.reduction.quality_flags;
+  if (scenario.gyro.mechanisms.StictionActive() &&
+      (scenario.gyro.angle_random_walk > 0 || scenario.gyro.markov_sigma > 0)) {
+    out.notes.push_back(
+        "the random drift dithers the pivot stiction: the threshold and resolution truths are "
+        "those of the noise-free gyro");
+  }
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}, {} samples in {} rate steps, full scale {:.6g} °/h",
       (scenario.table.site.latitude_rad * u::rad).in(u::deg), scenario.seed,

@@ -141,6 +141,8 @@ void ReadGyro(TomlTableReader t, instruments::FloatedGyroParameters& g) {
   // Precession-axis error torques (docs/error-mechanisms.md), rungs 2 and 3.
   ReadSi(t, "friction_torque_dyne_cm", u::dyne_cm, g.mechanisms.friction_torque,
          Rule::kNonNegative);
+  ReadSi(t, "stiction_torque_dyne_cm", u::dyne_cm, g.mechanisms.stiction_torque,
+         Rule::kNonNegative);
   ReadSi(t, "taut_wire_bias_dyne_cm", u::dyne_cm, g.mechanisms.taut_wire_bias);
   ReadSi(t, "flex_lead_spring_dyne_cm_per_rad", u::dyne_cm_per_rad, g.mechanisms.flex_lead_spring,
          Rule::kNonNegative);

@@ -1,5 +1,6 @@
 #include "gyrolab/instruments/gyro/error_mechanisms.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -33,6 +34,9 @@ void GyroErrorMechanisms::Validate() const {
   RequireNonNegative(friction_torque, "friction_torque");
   Require(std::isfinite(friction_rate_scale) && friction_rate_scale > 0,
           "error mechanism friction_rate_scale", "must be finite and > 0");
+  RequireNonNegative(stiction_torque, "stiction_torque");
+  Require(std::isfinite(stiction_presliding_angle) && stiction_presliding_angle > 0,
+          "error mechanism stiction_presliding_angle", "must be finite and > 0");
   Require(std::isfinite(taut_wire_bias), "error mechanism taut_wire_bias", "must be finite");
   RequireNonNegative(flex_lead_spring, "flex_lead_spring");
   RequireNonNegative(pickoff_reaction_spring, "pickoff_reaction_spring");
@@ -48,6 +52,20 @@ double FloatErrorTorque(const GyroErrorMechanisms& m, double theta, double theta
     torque -= m.friction_torque * std::tanh(theta_dot / m.friction_rate_scale);
   }
   return torque;
+}
+
+double StictionTorque(const GyroErrorMechanisms& m, double theta, double anchor) {
+  if (!m.StictionActive()) return 0.0;
+  return -m.stiction_torque * std::clamp((theta - anchor) / m.stiction_presliding_angle, -1.0, 1.0);
+}
+
+double StictionAnchor(const GyroErrorMechanisms& m, double theta, double anchor) {
+  const double z = m.stiction_presliding_angle;
+  return std::clamp(anchor, theta - z, theta + z);
+}
+
+double StictionIndicatedRate(double previous, double sensed, double half_width) {
+  return std::clamp(previous, sensed - half_width, sensed + half_width);
 }
 
 double StaticErrorTorque(const GyroErrorMechanisms& m, const Eigen::Vector3d& f_ib_c) {

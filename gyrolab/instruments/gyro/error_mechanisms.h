@@ -6,6 +6,13 @@
 //
 //   bearing friction     M_f = −M_c · tanh(θ̇/θ̇_ε)   (Coulomb pivot friction, smoothed over
 //                        θ̇_ε so that the ODE stays Lipschitz; |M_f| ≤ M_c: < 10 dyne·cm, p. 32)
+//   pivot stiction       elasto-plastic (Dupont) Coulomb friction M_s with a pre-sliding
+//                        angle z: M_s = −M_s sat((θ − a)/z), the anchor a following θ
+//                        whenever |θ − a| > z. A stuck float holds any net torque up to M_s:
+//                        quasi-statically the indicated rate ω_ind = K(i + k3 i³) follows
+//                        the sensed rate ω as a play operator of half-width w = M_s/H,
+//                        ω_ind ← clamp(ω_ind, ω − w, ω + w)  (StictionIndicatedRate), the
+//                        gyro's threshold/resolution mechanism (docs/rate-table-tests.md)
 //   taut-wire bias       M_tw, a residual torsional bias of the suspension: a directional
 //                        torque, the same sign whichever way the case turns, so CW and CCW
 //                        drifts differ by 2 M_tw/H (p. 32)
@@ -39,15 +46,31 @@ struct AnisoelasticSuspension {
 };
 
 struct GyroErrorMechanisms {
-  double friction_torque = 0.0;          // M_c, N·m (Coulomb pivot friction)
-  double friction_rate_scale = 1e-4;     // θ̇_ε, rad/s
+  double friction_torque = 0.0;       // M_c, N·m (Coulomb pivot friction)
+  double friction_rate_scale = 1e-4;  // θ̇_ε, rad/s
+  double stiction_torque = 0.0;       // M_s, N·m (pivot breakaway = sliding friction)
+  // Pre-sliding angle z, rad: the pivot's elastic stiffness M_s/z must be far stiffer than
+  // the capture loop's electrical spring (leak A K_p K_T z/M_s of a step while stuck).
+  // 1e-10 rad: 50 times the navigation-grade loop's spring for M_s = 0.06 dyne·cm, and a
+  // pre-sliding mode (≈ 350 Hz) that the 100 µs RK4 step resolves.
+  double stiction_presliding_angle = 1e-10;
   double taut_wire_bias = 0.0;           // M_tw, N·m
   double flex_lead_spring = 0.0;         // K_fl, N·m/rad
   double pickoff_reaction_spring = 0.0;  // K_po, N·m/rad
   double pickoff_null_offset = 0.0;      // θ_0 between zero-torque point and signal null, rad
   AnisoelasticSuspension anisoelastic;
+  bool StictionActive() const { return stiction_torque > 0.0; }
   void Validate() const;
 };
+
+// The stiction torque −M_s sat((θ − a)/z) at float angle θ and anchor a (0 when inactive).
+double StictionTorque(const GyroErrorMechanisms& m, double theta, double anchor);
+// The anchor after the float reached θ: a moves to θ ∓ z when |θ − a| > z.
+double StictionAnchor(const GyroErrorMechanisms& m, double theta, double anchor);
+// Quasi-static stiction (the float at rest in a slow, settled loop): the indicated rate
+// follows the sensed rate ω as a play operator of half-width w = M_s/H,
+//   ω_ind = clamp(previous, ω − w, ω + w), rad/s.
+double StictionIndicatedRate(double previous, double sensed, double half_width);
 
 // The OA torque of friction, taut wire, flex leads and pickoff at float angle θ and rate θ̇.
 double FloatErrorTorque(const GyroErrorMechanisms& m, double theta, double theta_dot);

@@ -23,7 +23,8 @@ FloatDynamics::FloatDynamics(std::string name, const FloatedGyroParameters& para
   DeclareInputPort("random_drift", 1, false);
   DeclareTimeInvariantOutputs();
   DeclareOutputPort("theta");
-  DeclareContinuousState(2);
+  // Pivot stiction: the anchor a of the elasto-plastic friction as a third state.
+  DeclareContinuousState(p_.mechanisms.StictionActive() ? 3 : 2);
 }
 
 void FloatDynamics::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
@@ -39,6 +40,13 @@ void FloatDynamics::CalcDerivatives(const sim::BlockContext& c, std::span<double
   const double sensed = w[0] + SystematicDrift(p_, f[0], f[2]) + c.scalar_input(kRandomInput);
   double torque = h_ * sensed + c.scalar_input(kTorqueInput) - p_.float_damping * theta_dot -
                   p_.float_spring * theta + FloatErrorTorque(p_.mechanisms, theta, theta_dot);
+  if (p_.mechanisms.StictionActive()) {
+    // ȧ = θ̇ while the pivot slides (|θ − a| at the pre-sliding angle, moving outward).
+    const double anchor = c.xc()[2];
+    torque += StictionTorque(p_.mechanisms, theta, anchor);
+    const double d = theta - anchor, z = p_.mechanisms.stiction_presliding_angle;
+    xdot[2] = (d >= z && theta_dot > 0) || (d <= -z && theta_dot < 0) ? theta_dot : 0.0;
+  }
   // Spring stop contact beyond ±stop_angle.
   const double excess = std::fabs(theta) - p_.stop_angle;
   if (excess > 0.0) {

@@ -1,8 +1,10 @@
 #include "gyrolab/io/rate_table_job.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -109,6 +111,32 @@ TEST(RateTableJob, PolarTableRuns) {
   s.procedure.input_limit_rates.clear();
   const auto f = ByName(RunRateTableJob(s).figures);
   EXPECT_NEAR(f.at("K").value / *f.at("K").truth, 1.0, 1e-7);
+}
+
+// Pivot stiction of w = M_s/H = 0.012 °/h (0.058 dyne·cm): the float sticks through small
+// reversals, so steps about zero rate and about 100 °/h below ~0.05 °/h give less than half
+// their expected output. The truth is the same reduction of the quasi-static record (a play
+// operator of half-width w from the float's rest point at each series' start); the injected
+// band keeps every step ratio well away from 50 % (docs/rate-table-tests.md), so the
+// noise-free simulation must land on the same step.
+TEST(RateTableJob, PivotStictionSetsThresholdAndResolutionWithTruth) {
+  RateTableScenario s = Short(false);
+  s.procedure.resolution_steps = s.procedure.threshold_steps;
+  s.procedure.input_limit_rates.clear();
+  const double dph = std::numbers::pi / 180.0 / 3600.0;
+  const double w = 0.012 * dph;
+  s.gyro.mechanisms.stiction_torque = w * s.gyro.AngularMomentum();
+  const RateTableJobResult r = RunRateTableJob(s);
+  const auto f = ByName(r.figures);
+  for (const char* name : {"threshold", "resolution"}) {
+    ASSERT_TRUE(f.count(name)) << name;
+    ASSERT_TRUE(f.at(name).truth) << name;
+    EXPECT_GT(*f.at(name).truth, 0.01) << name;  // the stiction is visible: not the 0.005 step
+    EXPECT_NEAR(f.at(name).value, *f.at(name).truth, 1e-9) << name;
+  }
+  // The ladder's increasing and decreasing visits differ by at most the band 2w.
+  EXPECT_LE(f.at("hysteresis").value, 1e6 * 2 * w / r.reduction.full_scale * 1.05);
+  EXPECT_GT(f.at("hysteresis").value, 1.0);  // ppm FS: a stiction-free gyro shows none
 }
 
 std::string ErrorOf(const std::string& text) {

@@ -1,5 +1,6 @@
 add_executable(gyrolab gyrolab/main.cc gyrolab/command_run.cc gyrolab/command_reduce.cc
   gyrolab/command_reduce_servo_test.cc
+  gyrolab/command_reduce_accel_tilt.cc
   gyrolab/command_earth.cc gyrolab/command_drift.cc gyrolab/command_psd.cc gyrolab/command_allan.cc
   gyrolab/command_simulate_noise.cc
   gyrolab/command_reduce_tumble.cc

@@ -93,8 +93,10 @@ Action AddReduceCommand(CLI::App& app) {
   const Action drift_run = AddReduceDriftRunCommand(*reduce);
   const auto dynamic = AddReduceDynamicCommands(*reduce);
   const ReduceSubcommands servo = AddReduceServoCommands(reduce);
+  const ReduceSubcommands accel_tilt = AddReduceAccelTiltCommands(reduce);
   return [=]() {
     if (servo.parsed()) return servo.run();
+    if (accel_tilt.parsed()) return accel_tilt.run();
     if (const int rc = dynamic(); rc >= 0) return rc;
     if (reduce->got_subcommand("tumble")) return tumble();
     if (reduce->got_subcommand("drift-run")) return drift_run();

@@ -36,4 +36,7 @@ struct ReduceSubcommands {
 };
 ReduceSubcommands AddReduceServoCommands(CLI::App* reduce);  // servo-test, torquer-linearity
 
+// accel-tilt, accel-hinge-axis (command_reduce_accel_tilt.cc)
+ReduceSubcommands AddReduceAccelTiltCommands(CLI::App* reduce);
+
 }  // namespace gyrolab::cli

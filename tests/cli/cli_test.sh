@@ -570,5 +570,52 @@ if [[ -n "$(ls -A "$work/scratch")" ]]; then
   echo "FAIL allan_stream: scratch files left: $(ls "$work/scratch")"; failures=$((failures + 1))
 fi
 
+# --- accelerometer dividing-head tests (docs/accelerometer-tilt-test.md) ---------------------
+tilt="$src/examples/data/accel_tilt_record.csv"
+expect_ok accel_tilt_json -- "$gyrolab" reduce accel-tilt --input "$tilt" --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+f = {x["name"]: x for x in json.load(open(sys.argv[1]))["figures"]}
+assert f["S"]["unit"] == "mA/g" and abs(f["S"]["value"] - 1.5 * (1 + 2e-4) * 9.80665 / 9.80222) < 1e-4, f["S"]
+assert f["gamma_mrad"]["unit"] == "mrad" and abs(f["gamma_mrad"]["value"] - 0.4) < 0.05, f["gamma_mrad"]
+assert abs(f["BD_ug"]["value"] - 70) < 5 * f["BD_ug"]["uncertainty"] + 1, f["BD_ug"]
+for name in ("B1", "B2", "BD", "B1_ppt4", "B1_ug", "V_arcsec", "gamma_arcsec"):
+    assert f[name]["uncertainty"] > 0, f[name]
+PY
+expect_ok accel_hinge -- "$gyrolab" reduce accel-hinge-axis --input "$src/examples/data/accel_hinge_record.csv" --scale-factor 1.501 --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+f = {x["name"]: x for x in json.load(open(sys.argv[1]))["figures"]}
+assert abs(f["beta_mrad"]["value"] + 0.03) < 0.02, f["beta_mrad"]
+PY
+# accel_edit IN OUT KEEP EDIT: data rows r (dict of cells) for which KEEP holds, after EDIT.
+accel_edit() {
+  python3 - "$@" <<'PY'
+import sys
+src, dst, keep, edit = sys.argv[1:5]
+out = []
+header = None
+for line in open(src):
+    if line.startswith("#"):
+        out.append(line); continue
+    if header is None:
+        header = line.strip().split(","); out.append(line); continue
+    r = dict(zip(header, line.strip().split(",")))
+    if not eval(keep): continue
+    exec(edit)
+    out.append(",".join(r[h] for h in header) + "\n")
+open(dst, "w").writelines(out)
+PY
+}
+accel_edit "$tilt" "$work/no270.csv" 'r["position"] != "4"' 'pass'
+expect_fail accel_missing_angle "no270.csv: no segment at dial angle 270" -- "$gyrolab" reduce accel-tilt --input "$work/no270.csv" --out "$work/out"
+accel_edit "$tilt" "$work/dup90.csv" 'True' 'r["readout_head_angle_deg"] = "90" if r["position"] == "4" else r["readout_head_angle_deg"]'
+expect_fail accel_duplicate_angle "dup90.csv: dial angle 90° appears twice" -- "$gyrolab" reduce accel-tilt --input "$work/dup90.csv" --out "$work/out"
+accel_edit "$tilt" "$work/radians.csv" 'True' 'import math; r["readout_head_angle_deg"] = repr(math.radians(float(r["readout_head_angle_deg"])))'
+expect_fail accel_angle_radians "radians.csv:.*dial angle 1.5708° .*radians" -- "$gyrolab" reduce accel-tilt --input "$work/radians.csv" --out "$work/out"
+expect_fail accel_saturated "accel_tilt_record.csv:.*saturation limit" -- "$gyrolab" reduce accel-tilt --input "$tilt" --current-limit-mA 1.2 --out "$work/out"
+expect_fail accel_hinge_no_scale "scale-factor" -- "$gyrolab" reduce accel-hinge-axis --input "$src/examples/data/accel_hinge_record.csv" --out "$work/out"
+expect_fail accel_hinge_three_positions "no270.csv:.*dial angle 90° is not within .* of 0° or 180°" -- "$gyrolab" reduce accel-hinge-axis --input "$work/no270.csv" --scale-factor 1.5 --out "$work/out"
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

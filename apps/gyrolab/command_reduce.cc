@@ -93,7 +93,9 @@ Action AddReduceCommand(CLI::App& app) {
   const Action drift_run = AddReduceDriftRunCommand(*reduce);
   const auto dynamic = AddReduceDynamicCommands(*reduce);
   const ReduceSubcommands servo = AddReduceServoCommands(reduce);
+  const Action accel_linearity = AddReduceAccelLinearityCommands(*reduce);
   return [=]() {
+    if (const int rc = accel_linearity(); rc >= 0) return rc;
     if (servo.parsed()) return servo.run();
     if (const int rc = dynamic(); rc >= 0) return rc;
     if (reduce->got_subcommand("tumble")) return tumble();

@@ -570,5 +570,49 @@ if [[ -n "$(ls -A "$work/scratch")" ]]; then
   echo "FAIL allan_stream: scratch files left: $(ls "$work/scratch")"; failures=$((failures + 1))
 fi
 
+# --- accelerometer linearity and centrifuge (docs/accelerometer-linearity.md) ----------------
+acsv="$src/examples/data/accel_linearity_tilt.csv"
+expect_ok accel_linearity -- "$gyrolab" reduce accel-linearity --input "$acsv" --json --out "$work/acl"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+assert doc["command"] == "reduce accel-linearity", doc["command"]
+assert abs(f["S"]["value"] - 1.2) < 1e-4, f["S"]
+assert abs(f["BD"]["value"] + 20) < 5 * f["BD"]["uncertainty"] + 1, f["BD"]
+assert abs(f["fit_K2"]["value"] - 20) < 5 * f["fit_K2"]["uncertainty"], f["fit_K2"]
+assert abs(f["fit_M1"]["value"] - 10) < 5 * f["fit_M1"]["uncertainty"], f["fit_M1"]
+assert len(doc["points"]) == 24
+PY
+[[ -f "$work/acl/result.json" ]] || { echo "FAIL accel_linearity: no result.json"; failures=$((failures + 1)); }
+awk -F, '!(/^[0-9]/ && $6=="90")' "$acsv" >"$work/acl_no90.csv"
+expect_fail accel_linearity_missing_angle "acl_no90.csv.*cardinal dial angle\(s\) 90 deg are missing" -- "$gyrolab" reduce accel-linearity --input "$work/acl_no90.csv" --out "$work/out"
+awk -F, 'BEGIN{OFS=","} /^[0-9]/ && $6=="15" {$6="30"} {print}' "$acsv" >"$work/acl_dup.csv"
+expect_fail accel_linearity_duplicate_angle "acl_dup.csv: position 3.*dial angle 30 deg duplicates position 2" -- "$gyrolab" reduce accel-linearity --input "$work/acl_dup.csv" --out "$work/out"
+awk -F, 'BEGIN{OFS=","} /^[0-9]/ {$6=$6*3.14159265358979/180} {print}' "$acsv" >"$work/acl_rad.csv"
+expect_fail accel_linearity_radians "acl_rad.csv: the dial angles span only.*radians" -- "$gyrolab" reduce accel-linearity --input "$work/acl_rad.csv" --out "$work/out"
+python3 - "$work/centrifuge.csv" <<'PY'
+import math, sys
+g0 = 9.80665; ug = 1e-6 * g0; g = 9.80231; r = 1.2
+K0, K1, K2, K3 = 50 * ug, 1.2e-3 / g0, 20 * ug / g0**2, 5 * ug / g0**3
+with open(sys.argv[1], "w") as out:
+    out.write("# gyrolab_record = 1\n# latitude_deg = 40.88\n# gravity_mps2 = 9.80231\n")
+    out.write("time_s,position,ia,oa,current_mA,readout_centrifuge_rate_deg_per_s\n")
+    t = 0
+    for k, n in enumerate([1, 2, 4, 7, 10, 14, 20]):
+        w = math.sqrt(n * g0 / r); a = w * w * r
+        i = K1 * (K0 + a + K2 * a * a + K3 * a**3)
+        for j in range(10):
+            out.write(f"{t},{k + 1},N,Up,{i * 1e3 + (j - 4.5) * 1e-9:.12f},{math.degrees(w):.12f}\n"); t += 1
+PY
+expect_ok accel_centrifuge -- "$gyrolab" reduce accel-centrifuge --input "$work/centrifuge.csv" --radius 1.2 --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+f = {x["name"]: x for x in json.load(open(sys.argv[1]))["figures"]}
+assert abs(f["K2"]["value"] - 20) < 0.01 and abs(f["K3"]["value"] - 5) < 0.01, (f["K2"], f["K3"])
+assert abs(f["max_input"]["value"] - 20) < 1e-6
+PY
+expect_fail accel_centrifuge_radius_zero "--radius 0.*centrifuge radius must be > 0" -- "$gyrolab" reduce accel-centrifuge --input "$work/centrifuge.csv" --radius 0 --out "$work/out"
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -94,7 +94,9 @@ Action AddReduceCommand(CLI::App& app) {
   const auto dynamic = AddReduceDynamicCommands(*reduce);
   const ReduceSubcommands servo = AddReduceServoCommands(reduce);
   const ReduceSubcommands accel_tilt = AddReduceAccelTiltCommands(reduce);
+  const Action accel_linearity = AddReduceAccelLinearityCommands(*reduce);
   return [=]() {
+    if (const int rc = accel_linearity(); rc >= 0) return rc;
     if (servo.parsed()) return servo.run();
     if (accel_tilt.parsed()) return accel_tilt.run();
     if (const int rc = dynamic(); rc >= 0) return rc;

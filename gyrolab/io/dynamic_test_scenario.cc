@@ -15,6 +15,8 @@ namespace {
 
 namespace u = gyrolab::units;
 
+}  // namespace
+
 // [rate_gyro]: H, natural frequency, damping ratio, stops and input limit set J, B, K.
 void ReadRateGyro(TomlTableReader t, instruments::RateGyroParameters& g) {
   if (!t.present()) return;
@@ -65,6 +67,8 @@ void ReadRateGyro(TomlTableReader t, instruments::RateGyroParameters& g) {
     throw ConfigError(t.Where("") + "[rate_gyro]: " + e.what());
   }
 }
+
+namespace {
 
 void ReadTable(TomlTableReader t, lab::OscillatingTableParameters& p) {
   if (!t.present()) return;

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "gyrolab/instruments/gyro/rate_gyro_parameters.h"
+#include "gyrolab/io/toml_reader.h"
 #include "gyrolab/lab/oscillating_table.h"
 #include "gyrolab/procedures/catalog/dynamic_tests.h"
 #include "gyrolab/sim/simulator.h"
@@ -28,6 +29,10 @@ struct DynamicTestScenario {
 // The typical rate gyro (instruments::TypicalRateGyro) IA Up, OA N on the table at the test
 // lab (40.88° N), RK4 at 50 µs.
 DynamicTestScenario DefaultDynamicTestScenario(const std::string& procedure);
+
+// [rate_gyro] (keys in docs/dynamic-tests.md) over `g`; also read by the rate-gyro
+// mass-unbalance scenario (rate_gyro_mass_unbalance_scenario.h).
+void ReadRateGyro(TomlTableReader t, instruments::RateGyroParameters& g);
 
 // `procedure` is the dispatching [scenario] procedure. Throws ConfigError "file:line:column:
 // key: what is wrong".

@@ -9,6 +9,8 @@
 #include "gyrolab/io/dynamic_test_run.h"
 #include "gyrolab/io/fault_signature_job.h"
 #include "gyrolab/io/population_job.h"
+#include "gyrolab/io/rate_gyro_mass_unbalance_job.h"
+#include "gyrolab/io/rate_switch_job.h"
 #include "gyrolab/io/rate_table_job.h"
 #include "gyrolab/io/scenario_sections.h"
 #include "gyrolab/io/servo_test_job.h"
@@ -61,6 +63,9 @@ constexpr ScenarioJob kJobs[] = {
      &RunVibrationScenario},
     {"frequency-response", kFrequencyResponseDescription, &RunFrequencyResponseScenario},
     {"step-response", kStepResponseDescription, &RunStepResponseScenario},
+    {"rate-switch", kRateSwitchDescription, &RunRateSwitchScenario},
+    {"rate-gyro-mass-unbalance", kRateGyroMassUnbalanceDescription,
+     &RunRateGyroMassUnbalanceScenario},
     {"six-position-servo", "six-position servo test on a servo table (pp. 13-14)",
      &RunServoTestScenario},
     {"torquer-linearity", "torquer linearity by the servo-table method (p. 11)",

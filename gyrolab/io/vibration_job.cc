@@ -110,6 +110,13 @@ JobOutput RunVibrationScenario(std::string_view text, const std::string& source,
   out.procedure = "vibration";
   out.seed = scenario.seed;
   out.figures = RunVibrationJob(scenario);
+  if (scenario.shaker_test.enabled) {  // the gyro on the shaker: procedure, record, reduction
+    ShakerTestOutcome shaker = RunShakerTest(scenario);
+    out.figures.insert(out.figures.end(), shaker.figures.begin(), shaker.figures.end());
+    out.notes = std::move(shaker.notes);
+    out.details["shaker_test"] = std::move(shaker.details);
+    out.record = std::move(shaker.record);
+  }
   out.summary = fmt::format(
       "rotor {:.0f} g on bearings K_axial {:.3g} N/m, K_radial {:.3g} N/m; load at {:.1f}° from SA",
       scenario.bearings.rotor_mass * 1e3, scenario.bearings.axial_stiffness,

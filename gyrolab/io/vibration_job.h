@@ -8,6 +8,9 @@
 //   rectified_drift                linear closed form −½ Re(θ̂ W_y*) (ConingRectifiedRate)
 //   rectified_drift_eq77           eq 77 from the simulated Θ_peak and phase
 //   anisoelastic_coefficient       S = m²(1/K_s − 1/K_i)/H, °/h/g² (derived, no truth)
+// and, with [shaker_test] enabled, the gyro recorded on the shaker (vibration_shaker_test.h):
+//   drift_off, drift_change_<k>, vibration_level_<k>, anisoelastic_coefficient_fit, and the
+//   record (record.csv under --out) for `gyrolab reduce vibration`.
 #include <optional>
 #include <string>
 #include <string_view>

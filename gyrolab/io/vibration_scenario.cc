@@ -107,6 +107,7 @@ VibrationScenario ParseVibrationScenario(std::string_view text, const std::strin
     v.Finish();
   }
   s.random.seed = s.seed;
+  ReadShakerTest(top.Table("shaker_test"), s.shaker_test);
   top.Finish();
   return s;
 }

@@ -11,6 +11,7 @@
 
 #include "gyrolab/instruments/gyro/error_mechanisms.h"
 #include "gyrolab/instruments/gyro/floated_gyro_parameters.h"
+#include "gyrolab/io/vibration_shaker_test.h"
 #include "gyrolab/lab/vibration_profile.h"
 
 namespace gyrolab::io {
@@ -26,6 +27,7 @@ struct VibrationScenario {
   lab::VibrationProfileParameters random;  // PSD part
   lab::VibrationProfileParameters coning;  // angular part
   int average_periods = 20;
+  ShakerTestSettings shaker_test;  // [shaker_test]: the gyro recorded on the shaker
 };
 
 VibrationScenario DefaultVibrationScenario();

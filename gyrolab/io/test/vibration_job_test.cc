@@ -27,7 +27,7 @@ TEST(VibrationJob, TheShippedScenarioRunsAndEachDriftMatchesItsClosedForm) {
     EXPECT_NEAR(f.value, *f.truth, 3e-3 * std::fabs(*f.truth) + 1e-12) << f.name;
     EXPECT_NE(*f.truth, 0.0) << f.name;
   }
-  EXPECT_EQ(checked, 5);
+  EXPECT_EQ(checked, 14);  // 5 simulations, 9 of the shaker test (vibration_shaker_run_test.cc)
 }
 
 TEST(VibrationJob, IsoelasticBearingsAndZeroAngleGiveNoAnisoelasticDrift) {

@@ -6,8 +6,11 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/random.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/io/drift_run_job.h"
+#include "gyrolab/io/dynamic_test_job.h"
 #include "gyrolab/io/rate_table_job.h"
+#include "gyrolab/io/servo_test_job.h"
 #include "gyrolab/io/six_position_job.h"
 #include "gyrolab/io/six_position_scenario.h"
 #include "gyrolab/io/tumble_job.h"
@@ -67,7 +70,16 @@ AcceptanceScenario DefaultAcceptanceScenario() {
       Limit("rate_table.asymmetry", -2000.0, 2000.0),
       Limit("drift_run.drift_sigma", std::nullopt, 0.01),
       Limit("drift_run.day_to_day_sigma", std::nullopt, 0.02),
+      Limit("servo.MU_IA", -1.0, 1.0),
+      Limit("servo.MU_SA", -1.0, 1.0),
+      Limit("servo.R_IAV", -0.5, 0.5),
+      Limit("frequency_response.f_n", 27.0, 33.0),
+      Limit("frequency_response.zeta", 0.4, 0.7),
+      Limit("frequency_response.S", 0.2, 0.25),
+      Limit("step_response.t_90", std::nullopt, 15.0),
+      Limit("step_response.M_p", std::nullopt, 25.0),
   };
+  s.rate_gyro = instruments::TypicalRateGyro();
   return s;
 }
 
@@ -116,6 +128,36 @@ AcceptanceResult RunAcceptance(const AcceptanceScenario& s) {
     Append(result.figures, r.figures, "drift_run");
     AppendNotes(result.notes, r.reduction.notes, "drift run");
   }
+  if (s.servo) {
+    ServoTestScenario servo = DefaultServoTestScenario();
+    servo.gyro = s.gyro;
+    servo.site = servo.table_errors.site = s.site;
+    servo.seed = DeriveSeed(seed, 5);
+    const ServoTestJobResult r = RunServoTestJob(servo);
+    Append(result.figures, r.figures, "servo");
+    AppendNotes(result.notes, r.reduction.quality_flags, "servo");
+  }
+  if (s.frequency_response) {
+    DynamicTestScenario dyn = DefaultDynamicTestScenario("frequency-response");
+    dyn.gyro = s.rate_gyro;
+    dyn.table.site = s.site;
+    dyn.seed = DeriveSeed(seed, 6);
+    // 7 frequencies around f_n at 20 °/s (the shipped file has 12 from 2 Hz: 3 s more).
+    dyn.frequency.frequencies_hz = {5, 10, 20, 30, 40, 60, 100};
+    dyn.frequency.rate_amplitude = (20.0 * units::deg_per_s).si();
+    const FrequencyResponseJobResult r = RunFrequencyResponseJob(dyn);
+    Append(result.figures, r.figures, "frequency_response");
+    AppendNotes(result.notes, r.reduction.quality_flags, "frequency response");
+  }
+  if (s.step_response) {
+    DynamicTestScenario dyn = DefaultDynamicTestScenario("step-response");
+    dyn.gyro = s.rate_gyro;
+    dyn.table.site = s.site;
+    dyn.seed = DeriveSeed(seed, 7);
+    const StepResponseJobResult r = RunStepResponseJob(dyn);
+    Append(result.figures, r.figures, "step_response");
+    AppendNotes(result.notes, r.reduction.quality_flags, "step response");
+  }
   for (const AcceptanceLimit& limit : s.limits) {
     const Figure* found = nullptr;
     for (const Figure& f : result.figures) {
@@ -154,12 +196,16 @@ AcceptanceScenario ParseAcceptanceScenario(std::string_view text, const std::str
   ReadScenarioHeader(top.Table("scenario"), "gyro-acceptance", s.header);
   ReadSite(top.Table("site"), s.site);
   ReadGyro(top.Table("gyro"), s.gyro);
+  ReadRateGyro(top.Table("rate_gyro"), s.rate_gyro);
   TomlTableReader tests = top.Table("tests");
   if (tests.present()) {
     if (auto v = tests.Boolean("six_position")) s.six_position = *v;
     if (auto v = tests.Boolean("tumble")) s.tumble = *v;
     if (auto v = tests.Boolean("rate_table")) s.rate_table = *v;
     if (auto v = tests.Boolean("drift_run")) s.drift_run = *v;
+    if (auto v = tests.Boolean("servo")) s.servo = *v;
+    if (auto v = tests.Boolean("frequency_response")) s.frequency_response = *v;
+    if (auto v = tests.Boolean("step_response")) s.step_response = *v;
     tests.Finish();
   }
   // [limits]: "figure" = { min = …, max = … } or { max_abs = … }, in the figure's unit. A
@@ -197,8 +243,8 @@ JobOutput AcceptanceOutput(AcceptanceScenario scenario, std::optional<std::uint6
   out.seed = scenario.header.seed;
   out.notes = result.notes;
   out.summary = fmt::format(
-      "site latitude {:.4f}°, seed {}: six-position rate, tumble, rate-table "
-      "and drift-run tests of one gyro\n\n{}",
+      "site latitude {:.4f}°, seed {}: six-position rate, tumble, rate-table, drift-run "
+      "and servo tests of one gyro, dynamic tests of a rate gyro\n\n{}",
       scenario.site.latitude_rad * 180.0 / 3.14159265358979323846, scenario.header.seed,
       AcceptanceTable(result));
   nlohmann::json verdicts = nlohmann::json::array();

@@ -2,8 +2,11 @@
 // The acceptance test of one floated gyro — the built-in main job (`gyrolab run`): the same
 // gyro at the same site through the six-position rate test (rung 3), the tumble test, polar and
 // equatorial (rung 3), the rate-table tests (rung 3) and three 8-hour drift runs with cold
-// restarts (rung 1), reduced by the same code as lab files, every figure with its truth, and
-// the figures the scenario limits judged pass or fail. Scenario keys: docs/acceptance.md.
+// restarts (rung 1), the six-position servo test (rung 2 on the servo table), reduced by the
+// same code as lab files, every figure with its truth, and the figures the scenario limits
+// judged pass or fail. The dynamic tests of p. 7 (frequency and step response) are tests of a
+// spring-restrained rate gyro: they run on the scenario's [rate_gyro] (default the typical
+// rate gyro), a shortened frequency set keeping the job under 30 s. Keys: docs/acceptance.md.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -13,6 +16,7 @@
 #include "gyrolab/core/figure.h"
 #include "gyrolab/earth/site.h"
 #include "gyrolab/instruments/gyro/floated_gyro_parameters.h"
+#include "gyrolab/instruments/gyro/rate_gyro_parameters.h"
 #include "gyrolab/io/scenario_jobs.h"
 #include "gyrolab/io/scenario_sections.h"
 
@@ -30,6 +34,8 @@ struct AcceptanceScenario {
   instruments::FloatedGyroParameters gyro;
   earth::Site site;
   bool six_position = true, tumble = true, rate_table = true, drift_run = true;
+  bool servo = true, frequency_response = true, step_response = true;
+  instruments::RateGyroParameters rate_gyro;  // of the dynamic tests
   std::vector<AcceptanceLimit> limits;
 };
 

@@ -26,7 +26,8 @@ std::string ErrorOf(const std::string& text, bool run = false) {
 
 const std::string kDriftOnly =
     "[scenario]\nprocedure = \"gyro-acceptance\"\n"
-    "[tests]\nsix_position = false\ntumble = false\nrate_table = false\n";
+    "[tests]\nsix_position = false\ntumble = false\nrate_table = false\nservo = false\n"
+    "frequency_response = false\nstep_response = false\n";
 
 TEST(Acceptance, TheShippedScenarioIsTheBuiltInJob) {
   const std::string path = std::string(GYROLAB_SOURCE_DIR) + "/scenarios/acceptance.toml";
@@ -46,6 +47,8 @@ TEST(Acceptance, TheShippedScenarioIsTheBuiltInJob) {
   }
   EXPECT_EQ(file.site.latitude_rad, builtin.site.latitude_rad);
   EXPECT_TRUE(file.six_position && file.tumble && file.rate_table && file.drift_run);
+  EXPECT_TRUE(file.servo && file.frequency_response && file.step_response);
+  EXPECT_NEAR(file.rate_gyro.NaturalFrequency(), builtin.rate_gyro.NaturalFrequency(), 1e-9);
 }
 
 TEST(Acceptance, LimitsJudgeTheFiguresTheTestsProduced) {
@@ -65,7 +68,7 @@ TEST(Acceptance, LimitsJudgeTheFiguresTheTestsProduced) {
 TEST(Acceptance, BadLimitsAreNamedWithTheirLine) {
   const std::string unknown =
       ErrorOf(kDriftOnly + "[limits]\n\"six_position.K\" = { max = 1 }\n", /*run=*/true);
-  EXPECT_THAT(unknown, StartsWith("a.toml:8:"));
+  EXPECT_THAT(unknown, StartsWith("a.toml:11:"));
   EXPECT_THAT(unknown, HasSubstr("no test produced figure 'six_position.K'"));
   EXPECT_THAT(ErrorOf(kDriftOnly + "[limits]\n\"drift_run.drift_sigma\" = { min = 2, max = 1 }\n"),
               HasSubstr("must be <= max"));

@@ -93,8 +93,12 @@ Action AddReduceCommand(CLI::App& app) {
   const Action drift_run = AddReduceDriftRunCommand(*reduce);
   const auto dynamic = AddReduceDynamicCommands(*reduce);
   const ReduceSubcommands servo = AddReduceServoCommands(reduce);
+  const ReduceSubcommands rate_switch = AddReduceRateSwitchCommands(reduce);
+  const ReduceSubcommands vibration = AddReduceVibrationCommand(reduce);
   return [=]() {
     if (servo.parsed()) return servo.run();
+    if (rate_switch.parsed()) return rate_switch.run();
+    if (vibration.parsed()) return vibration.run();
     if (const int rc = dynamic(); rc >= 0) return rc;
     if (reduce->got_subcommand("tumble")) return tumble();
     if (reduce->got_subcommand("drift-run")) return drift_run();

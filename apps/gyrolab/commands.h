@@ -34,6 +34,8 @@ struct ReduceSubcommands {
   std::function<bool()> parsed;
   Action run;
 };
-ReduceSubcommands AddReduceServoCommands(CLI::App* reduce);  // servo-test, torquer-linearity
+ReduceSubcommands AddReduceServoCommands(CLI::App* reduce);       // servo-test, torquer-linearity
+ReduceSubcommands AddReduceRateSwitchCommands(CLI::App* reduce);  // rate-switch, mass unbalance
+ReduceSubcommands AddReduceVibrationCommand(CLI::App* reduce);    // gyrolab reduce vibration
 
 }  // namespace gyrolab::cli

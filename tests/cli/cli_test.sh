@@ -450,6 +450,23 @@ for name in ("static_anisoelastic_drift", "sine_anisoelastic_drift", "random_ani
              "rectified_drift", "rectified_drift_eq77"):
     assert abs(f[name]["value"] - f[name]["truth"]) <= 3e-3 * abs(f[name]["truth"]), f[name]
 PY
+# The gyro recorded on the shaker ([shaker_test]): record.csv reduces to the same drift changes.
+expect_ok vibration_record -- "$gyrolab" run "$src/scenarios/vibration.toml" --json --out "$work/vib"
+cp "$work/stdout" "$work/vib_run.json"
+expect_ok reduce_vibration -- "$gyrolab" reduce vibration --input "$work/vib/record.csv" --scale-factor 0.6 --json
+python3 - "$work/vib_run.json" "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+run = {x["name"]: x for x in json.load(open(sys.argv[1]))["figures"]}
+red = {x["name"]: x for x in json.load(open(sys.argv[2]))["figures"]}
+for name in ("drift_change_2", "drift_change_5", "anisoelastic_coefficient_fit"):
+    assert abs(run[name]["value"] - run[name]["truth"]) <= 1e-6 * abs(run[name]["truth"]), run[name]
+    assert abs(red[name]["value"] - run[name]["value"]) <= 1e-9 * abs(run[name]["value"]), (red[name], run[name])
+PY
+grep -v '^[^,]*,1,' "$work/vib/record.csv" >"$work/vib_noref.csv"
+expect_fail reduce_vibration_no_reference "vib_noref.csv: missing position 1" -- \
+  "$gyrolab" reduce vibration --input "$work/vib_noref.csv" --scale-factor 0.6 --out "$work/out"
+expect_fail reduce_vibration_scale_factor "--scale-factor 0.000000: must be > 0" -- \
+  "$gyrolab" reduce vibration --input "$work/vib/record.csv" --scale-factor 0 --out "$work/out"
 printf '[scenario]\nprocedure = "vibration"\n[vibration]\npsd = "20:0.04"\n' >"$work/psd.toml"
 expect_fail vibration_psd "psd.toml:4:.*two points" -- "$gyrolab" run "$work/psd.toml" --out "$work/out"
 
@@ -479,6 +496,41 @@ expect_fail reduce_step_without_step "nostep.csv: the table rate does not step" 
 printf '[scenario]\nprocedure = "frequency-response"\n[procedure]\nrate_amplitude_deg_per_s = 90\n' >"$work/stops.toml"
 expect_fail run_rate_beyond_stops "stops.toml:4:[0-9]+: procedure.rate_amplitude_deg_per_s: 90 deg/s reaches the gyro's stops" -- \
   "$gyrolab" run "$work/stops.toml" --out "$work/out"
+
+# --- rate switch and rate-gyro mass unbalance (docs/dynamic-tests.md) ---------------------------
+expect_ok run_rate_switch -- "$gyrolab" run "$src/scenarios/rate_switch.toml" --json --out "$work/switch"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+for name in ("t_close", "t_open", "rate_to_close"):
+    assert f[name]["truth"] is not None, name
+    assert abs(f[name]["value"] - f[name]["truth"]) < 3 * f[name]["uncertainty"] + 0.1, f[name]
+assert f["oscillation_closures"]["value"] == 0
+PY
+expect_ok reduce_rate_switch -- "$gyrolab" reduce rate-switch --input "$work/switch/record.csv" --json
+grep -q '"t_close"' "$work/stdout" || { echo "FAIL reduce_rate_switch figures"; failures=$((failures + 1)); }
+grep -v '^[^,]*,4,' "$work/switch/record.csv" >"$work/switch_noramp.csv"
+expect_fail reduce_rate_switch_missing "switch_noramp.csv: missing position 4" -- \
+  "$gyrolab" reduce rate-switch --input "$work/switch_noramp.csv" --out "$work/out"
+printf '[scenario]\nprocedure = "rate-switch"\n[procedure]\nprescribed_rate_deg_per_min = 6\n' >"$work/slow.toml"
+expect_fail run_rate_switch_below_close "slow.toml:4:[0-9]+: procedure.prescribed_rate_deg_per_min" -- \
+  "$gyrolab" run "$work/slow.toml" --out "$work/out"
+expect_ok run_mass_unbalance -- "$gyrolab" run "$src/scenarios/rate_gyro_mass_unbalance.toml" --json --out "$work/mu"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+for name in ("MU_IA", "MU_SA"):
+    assert abs(f[name]["value"] - f[name]["truth"]) < 3 * f[name]["uncertainty"] + 0.001, f[name]
+PY
+expect_ok reduce_mass_unbalance -- "$gyrolab" reduce rate-gyro-mass-unbalance --input "$work/mu/record.csv" --sensitivity 0.225 --json
+grep -q '"MU_SA"' "$work/stdout" || { echo "FAIL reduce_mass_unbalance figures"; failures=$((failures + 1)); }
+expect_fail reduce_mass_unbalance_sensitivity "--sensitivity -1[.0-9]*: must be > 0" -- \
+  "$gyrolab" reduce rate-gyro-mass-unbalance --input "$work/mu/record.csv" --sensitivity -1 --out "$work/out"
+grep -v '^[^,]*,[234],' "$work/mu/record.csv" >"$work/mu_one.csv"
+expect_fail reduce_mass_unbalance_one_position "mu_one.csv.*3 positions" -- \
+  "$gyrolab" reduce rate-gyro-mass-unbalance --input "$work/mu_one.csv" --sensitivity 0.225 --out "$work/out"
 
 # --- servo table: six-position servo test and torquer linearity (docs/servo-test.md) ----------
 expect_ok servo_run -- "$gyrolab" run "$src/scenarios/servo_test.toml" --seed 3 --json --out "$work/servo"

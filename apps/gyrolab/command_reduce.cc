@@ -95,10 +95,14 @@ Action AddReduceCommand(CLI::App& app) {
   const ReduceSubcommands servo = AddReduceServoCommands(reduce);
   const ReduceSubcommands accel_tilt = AddReduceAccelTiltCommands(reduce);
   const Action accel_linearity = AddReduceAccelLinearityCommands(*reduce);
+  const ReduceSubcommands rate_switch = AddReduceRateSwitchCommands(reduce);
+  const ReduceSubcommands vibration = AddReduceVibrationCommand(reduce);
   return [=]() {
     if (const int rc = accel_linearity(); rc >= 0) return rc;
     if (servo.parsed()) return servo.run();
     if (accel_tilt.parsed()) return accel_tilt.run();
+    if (rate_switch.parsed()) return rate_switch.run();
+    if (vibration.parsed()) return vibration.run();
     if (const int rc = dynamic(); rc >= 0) return rc;
     if (reduce->got_subcommand("tumble")) return tumble();
     if (reduce->got_subcommand("drift-run")) return drift_run();

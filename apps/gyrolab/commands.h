@@ -36,7 +36,9 @@ struct ReduceSubcommands {
   std::function<bool()> parsed;
   Action run;
 };
-ReduceSubcommands AddReduceServoCommands(CLI::App* reduce);  // servo-test, torquer-linearity
+ReduceSubcommands AddReduceServoCommands(CLI::App* reduce);       // servo-test, torquer-linearity
+ReduceSubcommands AddReduceRateSwitchCommands(CLI::App* reduce);  // rate-switch, mass unbalance
+ReduceSubcommands AddReduceVibrationCommand(CLI::App* reduce);    // gyrolab reduce vibration
 
 // accel-tilt, accel-hinge-axis (command_reduce_accel_tilt.cc)
 ReduceSubcommands AddReduceAccelTiltCommands(CLI::App* reduce);

@@ -1,0 +1,93 @@
+#pragma once
+// Sled-test reduction (handbook p. 54-55 and eq 101): the telemetered velocity of an integrating
+// accelerometer riding the sled (IA along the track) against the velocity measuring system's
+// station passage times separates the error coefficients K0, ΔK1, K2, K3 by least squares.
+// Derivation: docs/accelerometer-sled-test.md.
+//
+// Model. Along IA the accelerometer integrates a_ind = f + δa(f), δa(f) = K0 + ΔK1·f + K2·f² +
+// K3·f³ (eq 101's ΔV rate), f = a_track·cos θ + g·sin θ for IA pitched θ above the track. The
+// sled is at rest at the first telemetry sample t₀. Between telemetry samples the specific
+// force is taken constant: f_k solves f_k + δa(f_k) = (V_k − V_k−1)/(t_k − t_k−1) (Newton).
+// With G_n(t) = ∫ f^n dt, Q_n(t) = ∫ G_n dt and P(t) = ∫ (V_tel − V₀) dt from t₀ (all exact
+// for piecewise-constant f), the track position at station time t_i is
+//   s_i = x₀ + [P(t_i) − Σ_n K_n Q_n(t_i) − g·sin θ·(t_i − t₀)²/2] / cos θ
+// linear in β = (x₀, K0, ΔK1, K2, K3): weighted least squares with weights
+// 1/(σ_s² + v_i²σ_t²) (survey and timing errors; unit weights when both are zero), covariance
+// σ̂²(AᵀWA)⁻¹ with σ̂² = Σ w r²/(n − 5). f_k depends on K: the fit is repeated with the f_k of
+// the latest K until K changes by less than 1e-13 of its scale (a fixed point that is the
+// injected K exactly when the data are noise free).
+//
+// Figure of merit (ballistic missile): the velocity error of a boost at constant specific
+// force A to the burnout velocity v_bo of a minimum-energy trajectory of the given range,
+//   ΔV = δa(A)·v_bo/A,   miss = (∂R/∂v)·ΔV,
+// ∂R/∂v from the spherical-earth free-flight range equation (BallisticSensitivity).
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gyrolab/core/figure.h"
+#include "gyrolab/reduction/estimate.h"
+
+namespace gyrolab::reduction {
+
+struct SledRecord {
+  std::vector<double> telemetry_time_s;    // strictly increasing
+  std::vector<double> telemetry_velocity;  // V_tel, m/s (integrated accelerometer output)
+  std::vector<double> station_position_m;  // strictly increasing
+  std::vector<double> station_time_s;      // strictly increasing, within the telemetry
+};
+
+struct SledReductionOptions {
+  double ia_pitch = 0.0;                    // θ, rad
+  double gravity = 9.80665;                 // local g, m/s²
+  double timing_error_s = 0.0;              // σ_t of a station time (weights)
+  double survey_error_m = 0.0;              // σ_s of a station position (weights)
+  double boost_acceleration = 3 * 9.80665;  // A, m/s²
+  double range_m = 5000 * 1852.0;           // R of the figure of merit
+  int max_iterations = 30;
+  void Validate() const;  // ParameterError naming the option
+};
+
+// Minimum-energy ballistic trajectory of free-flight range R over a spherical earth (mean
+// radius r, GM μ), burnout and impact at r: range angle Ψ = R/r, ν = v²r/μ =
+// 2 sin(Ψ/2)/(1 + sin(Ψ/2)), flight-path angle γ = (π − Ψ)/4, and from
+// tan(Ψ/2) = ν sin γ cos γ / (1 − ν cos²γ):
+//   ∂Ψ/∂ν = 2 sin γ cos γ cos²(Ψ/2) / (1 − ν cos²γ)²,   ∂R/∂v = r·∂Ψ/∂ν·2ν/v.
+struct BallisticSensitivity {
+  double burnout_velocity = 0.0;    // v_bo, m/s
+  double flight_path_angle = 0.0;   // γ, rad
+  double range_per_velocity = 0.0;  // ∂R/∂v, m per m/s (= s)
+};
+BallisticSensitivity MinimumEnergySensitivity(double range_m);
+
+struct SledReduction {
+  Estimate bias;                                           // K0, m/s²
+  Estimate scale_error;                                    // ΔK1
+  Estimate k2;                                             // s²/m
+  Estimate k3;                                             // s⁴/m²
+  Estimate start_position;                                 // x₀, m
+  Eigen::Matrix4d k_covariance = Eigen::Matrix4d::Zero();  // of (K0, ΔK1, K2, K3), SI
+  double residual_rms_m = 0.0;
+  int stations = 0;
+  int iterations = 0;
+  double peak_acceleration = 0.0;  // max f, m/s²
+  double min_acceleration = 0.0;   // min f, m/s²
+  BallisticSensitivity ballistic;
+  Estimate boost_velocity_error;    // ΔV, m/s
+  Estimate miss_distance;           // m
+  std::vector<double> residuals_m;  // per station
+  std::vector<std::string> quality_flags;
+
+  // K0 µg, dK1 ppm, K2 µg/g², K3 µg/g³, x0 m, residual_rms mm, boost_velocity_error ft/s,
+  // miss_distance nmi, miss_per_velocity nmi/(ft/s).
+  Figures ToFigures() const;
+  std::string Report() const;
+};
+
+// Throws InputError for too few samples or stations, times or positions out of order (index
+// and value named), stations outside the telemetry, non-finite values; ReductionError when the
+// run does not separate the coefficients (no acceleration of both signs, rank deficiency).
+SledReduction ReduceSledTest(const SledRecord& record, const SledReductionOptions& options = {});
+
+}  // namespace gyrolab::reduction

@@ -93,7 +93,9 @@ Action AddReduceCommand(CLI::App& app) {
   const Action drift_run = AddReduceDriftRunCommand(*reduce);
   const auto dynamic = AddReduceDynamicCommands(*reduce);
   const ReduceSubcommands servo = AddReduceServoCommands(reduce);
+  const Action accel_sled = AddReduceAccelSledCommand(*reduce);
   return [=]() {
+    if (reduce->got_subcommand("accel-sled")) return accel_sled();
     if (servo.parsed()) return servo.run();
     if (const int rc = dynamic(); rc >= 0) return rc;
     if (reduce->got_subcommand("tumble")) return tumble();

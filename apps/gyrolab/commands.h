@@ -35,5 +35,7 @@ struct ReduceSubcommands {
   Action run;
 };
 ReduceSubcommands AddReduceServoCommands(CLI::App* reduce);  // servo-test, torquer-linearity
+// gyrolab reduce accel-sled (command_reduce_accel_sled.cc)
+Action AddReduceAccelSledCommand(CLI::App& reduce);
 
 }  // namespace gyrolab::cli

@@ -4,6 +4,7 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/io/accel_sled_job.h"
 #include "gyrolab/io/acceptance_job.h"
 #include "gyrolab/io/drift_run_job.h"
 #include "gyrolab/io/dynamic_test_run.h"
@@ -65,6 +66,8 @@ constexpr ScenarioJob kJobs[] = {
      &RunServoTestScenario},
     {"torquer-linearity", "torquer linearity by the servo-table method (p. 11)",
      &RunTorquerLinearityScenario},
+    {"accel-sled", "sled test of an accelerometer: K0, dK1, K2, K3 and miss distance (p. 54)",
+     &RunAccelSledScenario},
 };
 
 std::string KnownProcedures() {

@@ -570,5 +570,59 @@ if [[ -n "$(ls -A "$work/scratch")" ]]; then
   echo "FAIL allan_stream: scratch files left: $(ls "$work/scratch")"; failures=$((failures + 1))
 fi
 
+# --- accelerometer sled test (issue 5) ---------------------------------------------------------
+# A sled record in closed form: accelerometer with K0 = 100 µg, ΔK1 = 200 ppm, stations every 50 m.
+python3 - "$work/sled.csv" <<'PY'
+import math, sys
+g = 9.80665
+k0, k1 = 100e-6 * g, 200e-6
+phases = [(1, 0), (10, 2 * g), (10, -0.1 * g), (4, -3 * g), (5, 1.5 * g), (10, -2 * g), (1, 0)]
+dt, t, x, v, vel, nxt = 0.01, 0.0, 0.0, 0.0, 0.0, 50.0
+rows = ["telemetry,0.00,0.0"]
+for dur, a in phases:
+    for _ in range(round(dur / dt)):
+        xe = x + v * dt + 0.5 * a * dt * dt
+        while nxt <= xe and v + a * dt > 0:
+            d = nxt - x
+            tau = 2 * d / (v + math.sqrt(max(0.0, v * v + 2 * a * d)))
+            rows.append(f"station,{t + tau:.10f},{nxt:.1f}")
+            nxt += 50.0
+        x, v, t = xe, max(0.0, v + a * dt), t + dt
+        vel += (a + k0 + k1 * a) * dt
+        rows.append(f"telemetry,{t:.2f},{vel:.12f}")
+with open(sys.argv[1], "w") as f:
+    f.write("# sled record (docs/accelerometer-sled-test.md)\nkind,time_s,value\n" + "\n".join(rows) + "\n")
+PY
+expect_ok reduce_accel_sled -- "$gyrolab" reduce accel-sled --input "$work/sled.csv" --json --out "$work/sled"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+assert doc["command"] == "reduce accel-sled", doc["command"]
+assert abs(f["K0"]["value"] - 100) < 0.01 and f["K0"]["unit"] == "ug", f["K0"]
+assert abs(f["dK1"]["value"] - 200) < 0.01 and f["dK1"]["unit"] == "ppm", f["dK1"]
+assert abs(f["K2"]["value"]) < 0.01 and abs(f["K3"]["value"]) < 0.01, (f["K2"], f["K3"])
+assert 0.8 < f["miss_per_velocity"]["value"] < 1.0, f["miss_per_velocity"]
+PY
+expect_ok run_accel_sled -- "$gyrolab" run "$src/scenarios/accel_sled.toml" --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+assert doc["procedure"] == "accel-sled", doc["procedure"]
+f = {x["name"]: x for x in doc["figures"]}
+for name in ("K0", "dK1", "K2", "K3", "boost_velocity_error", "miss_distance"):
+    x = f[name]
+    assert abs(x["value"] - x["truth"]) < 3 * x["uncertainty"], x
+assert doc["sled"]["stations"] > 1000, doc["sled"]
+PY
+printf 'kind,time_s,value\ntelemetry,0,0\ntelemetry,1,1\nstation,0.5,100\nstation,0.6,50\n' >"$work/sled_order.csv"
+expect_fail accel_sled_station_order "sled_order.csv:5:.*out of order" -- "$gyrolab" reduce accel-sled --input "$work/sled_order.csv" --out "$work/out"
+printf 'kind,time_s,value\ntelemetry,0,0\ntelemetry,0.02,1\ntelemetry,0.01,2\n' >"$work/sled_time.csv"
+expect_fail accel_sled_time_order "sled_time.csv:4:.*not after.*increase" -- "$gyrolab" reduce accel-sled --input "$work/sled_time.csv" --out "$work/out"
+printf 'kind,time_s,value\nodometer,0,0\n' >"$work/sled_kind.csv"
+expect_fail accel_sled_kind "sled_kind.csv:2:.*odometer" -- "$gyrolab" reduce accel-sled --input "$work/sled_kind.csv" --out "$work/out"
+printf '[scenario]\nprocedure = "accel-sled"\n[sled]\nphase_durations_s = [10, 10]\nphase_accelerations_g = [1, -2]\n' >"$work/sled_reverse.toml"
+expect_fail accel_sled_reverses "sled_reverse.toml:4:.*reverse" -- "$gyrolab" run "$work/sled_reverse.toml" --out "$work/out"
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -1,0 +1,118 @@
+// The sled job end to end: the shipped scenario parsed, a shortened run simulated through the
+// pulse-rebalanced accelerometer on the sled, reduced, K's recovered within 3σ; the sled
+// record CSV round trip and its bad-input messages; scenario key errors.
+#include "gyrolab/io/accel_sled_job.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "gyrolab/core/error.h"
+#include "gyrolab/io/accel_sled_record.h"
+#include "gyrolab/io/scenario_sections.h"
+
+namespace gyrolab::io {
+namespace {
+
+constexpr double kG = 9.80665;
+
+AccelSledScenario Shipped() {
+  const std::string path = std::string(GYROLAB_SOURCE_DIR) + "/scenarios/accel_sled.toml";
+  return ParseAccelSledScenario(ReadScenarioText(path), path);
+}
+
+// The shipped scenario with a 2-minute profile (thrust, coast, brake, thrust, brake).
+AccelSledScenario Short(std::uint64_t seed) {
+  AccelSledScenario s = Shipped();
+  s.sled.phases = {lab::MakeSledPhase(2.0, 0.0),         lab::MakeSledPhase(15.0, 2.0 * kG),
+                   lab::MakeSledPhase(40.0, -0.05 * kG), lab::MakeSledPhase(8.0, -2.5 * kG),
+                   lab::MakeSledPhase(8.0, 3.0 * kG),    lab::MakeSledPhase(30.0, -0.1 * kG),
+                   lab::MakeSledPhase(10.0, -2.9 * kG),  lab::MakeSledPhase(1.0, 0.0)};
+  s.seed = s.vms.seed = seed;
+  return s;
+}
+
+TEST(AccelSledJob, ShippedScenarioParses) {
+  const AccelSledScenario s = Shipped();
+  EXPECT_EQ(s.sled.phases.size(), 8u);
+  EXPECT_NEAR(lab::SledProfile(s.sled).duration_s(), 600.0, 1e-9);
+  EXPECT_NEAR(s.accelerometer.bias, 50e-6 * kG, 1e-15);
+  EXPECT_EQ(s.readout, SledReadout::kVernier);
+}
+
+TEST(AccelSledJob, RecoversTheInjectedCoefficientsWithin3Sigma) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    const AccelSledJobResult r = RunAccelSledJob(Short(seed));
+    ASSERT_GT(r.reduction.stations, 100);
+    for (const Figure& f : r.figures) {
+      if (!f.truth || f.name == "x0") continue;
+      EXPECT_LT(std::fabs(f.value - *f.truth), 3 * f.uncertainty + 1e-9 * std::fabs(*f.truth))
+          << f.name << " seed " << seed << ": " << f.value << " vs " << *f.truth << " ± "
+          << f.uncertainty;
+    }
+  }
+}
+
+TEST(AccelSledJob, ExactWithNoiseOff) {
+  AccelSledScenario s = Short(1);
+  s.vms.timing_error_s = 0.0;
+  const AccelSledJobResult r = RunAccelSledJob(s);
+  for (const Figure& f : r.figures) {
+    if (!f.truth) continue;
+    EXPECT_NEAR(f.value, *f.truth, 1e-5 * std::fabs(*f.truth) + 1e-6) << f.name;
+  }
+}
+
+TEST(AccelSledRecord, RoundTripsAndNamesTheLineOfBadRows) {
+  const reduction::SledRecord r = SimulateSledRun(Short(1));
+  std::stringstream csv;
+  WriteSledRecordCsv(r, csv);
+  const reduction::SledRecord back = ParseSledRecordCsv(csv, "run.csv");
+  ASSERT_EQ(back.telemetry_time_s.size(), r.telemetry_time_s.size());
+  ASSERT_EQ(back.station_time_s.size(), r.station_time_s.size());
+  EXPECT_EQ(back.telemetry_velocity[100], r.telemetry_velocity[100]);
+  EXPECT_NEAR(back.station_time_s[10], r.station_time_s[10], 1e-12);
+
+  auto message = [](const std::string& text) {
+    std::stringstream in(text);
+    try {
+      ParseSledRecordCsv(in, "bad.csv");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("kind,time_s,value\ntelemetry,0,0\ntelemetry,0,1\n").find("bad.csv:3"),
+            std::string::npos);
+  EXPECT_NE(message("kind,time_s,value\nstation,1,400\nstation,2,200\n").find("out of order"),
+            std::string::npos);
+  EXPECT_NE(message("kind,time_s,value\nstation,2,200\nstation,1,400\n").find("bad.csv:3"),
+            std::string::npos);
+  EXPECT_NE(message("kind,time_s,value\nwheel,1,2\n").find("bad.csv:2"), std::string::npos);
+  EXPECT_NE(message("time,value\n").find("header"), std::string::npos);
+}
+
+TEST(AccelSledScenario, KeyErrorsNameTheLine) {
+  auto message = [](const std::string& text) {
+    try {
+      ParseAccelSledScenario(text, "s.toml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("[scenario]\nprocedure = \"accel-sled\"\n[vms]\nstation_spacing = 3\n")
+                .find("s.toml:4"),
+            std::string::npos);
+  EXPECT_NE(message("[scenario]\nprocedure = \"accel-sled\"\n[sled]\nphase_durations_s = [10, "
+                    "10]\nphase_accelerations_g = [1, -2]\n")
+                .find("reverse"),
+            std::string::npos);
+  EXPECT_NE(message("[scenario]\nprocedure = \"accel-sled\"\n[telemetry]\nreadout = \"x\"\n")
+                .find("s.toml:4"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace gyrolab::io

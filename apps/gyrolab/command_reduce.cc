@@ -97,7 +97,9 @@ Action AddReduceCommand(CLI::App& app) {
   const Action accel_linearity = AddReduceAccelLinearityCommands(*reduce);
   const ReduceSubcommands rate_switch = AddReduceRateSwitchCommands(reduce);
   const ReduceSubcommands vibration = AddReduceVibrationCommand(reduce);
+  const Action accel_sled = AddReduceAccelSledCommand(*reduce);
   return [=]() {
+    if (reduce->got_subcommand("accel-sled")) return accel_sled();
     if (const int rc = accel_linearity(); rc >= 0) return rc;
     if (servo.parsed()) return servo.run();
     if (accel_tilt.parsed()) return accel_tilt.run();

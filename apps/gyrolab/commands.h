@@ -42,5 +42,7 @@ ReduceSubcommands AddReduceVibrationCommand(CLI::App* reduce);    // gyrolab red
 
 // accel-tilt, accel-hinge-axis (command_reduce_accel_tilt.cc)
 ReduceSubcommands AddReduceAccelTiltCommands(CLI::App* reduce);
+// gyrolab reduce accel-sled (command_reduce_accel_sled.cc)
+Action AddReduceAccelSledCommand(CLI::App& reduce);
 
 }  // namespace gyrolab::cli

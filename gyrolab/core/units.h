@@ -356,4 +356,22 @@ inline constexpr auto dyne_cm_per_mA2 = dyne_cm / (mA * mA);
 // Torquer scale factor of a captured gyro, K in °/h/mA (handbook eq 47-55).
 inline constexpr auto deg_per_h_per_mA = deg_per_h / mA;
 
+// Accelerometer (handbook pp. 50-63, issue 5). Scale factor in mA per standard g; error
+// coefficients of eq 101 per g, g² and g³ of input (µg/g is 1e-6, dimensionless); parts in
+// 10,000 (1e-4); coil resistance in ohm (V/A); the Julian year (365.25 d) for magnet ageing;
+// temperature coefficients per kelvin; the demagnetizing coefficient in ppm per mA of coil
+// current.
+inline constexpr auto mA_per_g = mA / g0;
+inline constexpr Dimensionless ug_per_g = ug / g0;
+inline constexpr auto ug_per_g2 = ug / (g0 * g0);
+inline constexpr auto ug_per_g3 = ug / (g0 * g0 * g0);
+inline constexpr Dimensionless parts_per_10k = Dimensionless::FromSi(1e-4);
+inline constexpr auto ohm = V / A;
+inline constexpr Time year = 365.25 * day;
+inline constexpr auto ug_per_K = ug / K;
+inline constexpr auto ppm_per_K = ppm / K;
+inline constexpr auto ppm_per_year = ppm / year;
+inline constexpr auto ppm_per_mA = ppm / mA;
+inline constexpr auto g_cm = gram * cm;  // pendulosity m·l
+
 }  // namespace gyrolab::units

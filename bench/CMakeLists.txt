@@ -6,6 +6,7 @@ add_executable(gyrolab_bench gyro_simulation_bench.cc six_position_job_bench.cc 
   rate_table_bench.cc
   drift_run_bench.cc
   frequency_response_bench.cc
-  servo_test_bench.cc)
+  servo_test_bench.cc
+  accel_instruments_bench.cc)
 target_compile_options(gyrolab_bench PRIVATE ${GYROLAB_WARNINGS})
 target_link_libraries(gyrolab_bench PRIVATE gyrolab::io benchmark::benchmark_main)

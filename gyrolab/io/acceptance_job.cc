@@ -18,37 +18,13 @@
 namespace gyrolab::io {
 namespace {
 
-void Append(Figures& to, const Figures& from, const std::string& prefix) {
-  for (Figure f : from) {
-    f.name = prefix + "." + f.name;
-    to.push_back(std::move(f));
-  }
-}
-
-void AppendNotes(std::vector<std::string>& to, const std::vector<std::string>& from,
-                 const std::string& prefix) {
-  for (const auto& note : from) to.push_back(prefix + ": " + note);
-}
-
 AcceptanceLimit Limit(std::string figure, std::optional<double> low, std::optional<double> high) {
-  return {std::move(figure), low, high, "built-in limits: "};
-}
-
-std::string LimitText(const AcceptanceLimit& l) {
-  if (l.low && l.high && *l.low == -*l.high) return fmt::format("|x| ≤ {:g}", *l.high);
-  if (l.low && l.high) return fmt::format("{:g} … {:g}", *l.low, *l.high);
-  if (l.low) return fmt::format("≥ {:g}", *l.low);
-  return fmt::format("≤ {:g}", *l.high);
+  return BuiltInLimit(std::move(figure), low, high);
 }
 
 }  // namespace
 
-bool AcceptanceResult::pass() const {
-  for (const auto& v : verdicts) {
-    if (!v.pass) return false;
-  }
-  return true;
-}
+bool AcceptanceResult::pass() const { return AllPass(verdicts); }
 
 AcceptanceScenario DefaultAcceptanceScenario() {
   AcceptanceScenario s;
@@ -92,8 +68,8 @@ AcceptanceResult RunAcceptance(const AcceptanceScenario& s) {
     six.stand.site = s.site;
     six.seed = DeriveSeed(seed, 1);
     SixPositionJobResult r = RunSixPositionJob(six);
-    Append(result.figures, r.figures, "six_position");
-    AppendNotes(result.notes, r.reduction.quality_flags, "six-position");
+    AppendPrefixed(result.figures, r.figures, "six_position");
+    AppendPrefixedNotes(result.notes, r.reduction.quality_flags, "six-position");
     result.six_position_record = std::move(r.record);
   }
   if (s.tumble) {
@@ -105,8 +81,8 @@ AcceptanceResult RunAcceptance(const AcceptanceScenario& s) {
       const std::string axis = run.reduction.configuration == reduction::TumbleConfiguration::kPolar
                                    ? "polar"
                                    : "equatorial";
-      Append(result.figures, run.figures, "tumble." + axis);
-      AppendNotes(result.notes, run.reduction.quality_flags, "tumble " + axis);
+      AppendPrefixed(result.figures, run.figures, "tumble." + axis);
+      AppendPrefixedNotes(result.notes, run.reduction.quality_flags, "tumble " + axis);
     }
   }
   if (s.rate_table) {
@@ -116,8 +92,8 @@ AcceptanceResult RunAcceptance(const AcceptanceScenario& s) {
     table.seed = DeriveSeed(seed, 3);
     CheckCaptureRange(table);
     const RateTableJobResult r = RunRateTableJob(table);
-    Append(result.figures, r.figures, "rate_table");
-    AppendNotes(result.notes, r.reduction.quality_flags, "rate table");
+    AppendPrefixed(result.figures, r.figures, "rate_table");
+    AppendPrefixedNotes(result.notes, r.reduction.quality_flags, "rate table");
   }
   if (s.drift_run) {
     DriftRunScenario drift = DefaultDriftRunScenario();
@@ -125,8 +101,8 @@ AcceptanceResult RunAcceptance(const AcceptanceScenario& s) {
     drift.site = s.site;
     drift.seed = DeriveSeed(seed, 4);
     const DriftRunJobResult r = RunDriftRunJob(drift);
-    Append(result.figures, r.figures, "drift_run");
-    AppendNotes(result.notes, r.reduction.notes, "drift run");
+    AppendPrefixed(result.figures, r.figures, "drift_run");
+    AppendPrefixedNotes(result.notes, r.reduction.notes, "drift run");
   }
   if (s.servo) {
     ServoTestScenario servo = DefaultServoTestScenario();
@@ -134,8 +110,8 @@ AcceptanceResult RunAcceptance(const AcceptanceScenario& s) {
     servo.site = servo.table_errors.site = s.site;
     servo.seed = DeriveSeed(seed, 5);
     const ServoTestJobResult r = RunServoTestJob(servo);
-    Append(result.figures, r.figures, "servo");
-    AppendNotes(result.notes, r.reduction.quality_flags, "servo");
+    AppendPrefixed(result.figures, r.figures, "servo");
+    AppendPrefixedNotes(result.notes, r.reduction.quality_flags, "servo");
   }
   if (s.frequency_response) {
     DynamicTestScenario dyn = DefaultDynamicTestScenario("frequency-response");
@@ -146,8 +122,8 @@ AcceptanceResult RunAcceptance(const AcceptanceScenario& s) {
     dyn.frequency.frequencies_hz = {5, 10, 20, 30, 40, 60, 100};
     dyn.frequency.rate_amplitude = (20.0 * units::deg_per_s).si();
     const FrequencyResponseJobResult r = RunFrequencyResponseJob(dyn);
-    Append(result.figures, r.figures, "frequency_response");
-    AppendNotes(result.notes, r.reduction.quality_flags, "frequency response");
+    AppendPrefixed(result.figures, r.figures, "frequency_response");
+    AppendPrefixedNotes(result.notes, r.reduction.quality_flags, "frequency response");
   }
   if (s.step_response) {
     DynamicTestScenario dyn = DefaultDynamicTestScenario("step-response");
@@ -155,39 +131,14 @@ AcceptanceResult RunAcceptance(const AcceptanceScenario& s) {
     dyn.table.site = s.site;
     dyn.seed = DeriveSeed(seed, 7);
     const StepResponseJobResult r = RunStepResponseJob(dyn);
-    Append(result.figures, r.figures, "step_response");
-    AppendNotes(result.notes, r.reduction.quality_flags, "step response");
+    AppendPrefixed(result.figures, r.figures, "step_response");
+    AppendPrefixedNotes(result.notes, r.reduction.quality_flags, "step response");
   }
-  for (const AcceptanceLimit& limit : s.limits) {
-    const Figure* found = nullptr;
-    for (const Figure& f : result.figures) {
-      if (f.name == limit.figure) found = &f;
-    }
-    if (found == nullptr) {
-      throw ConfigError(limit.where + "limits: no test produced figure '" + limit.figure +
-                        "'; check the name (the report lists every figure) or enable its test");
-    }
-    const bool pass = std::isfinite(found->value) && (!limit.low || found->value >= *limit.low) &&
-                      (!limit.high || found->value <= *limit.high);
-    result.verdicts.push_back({found, limit, pass});
-  }
+  result.verdicts = JudgeLimits(result.figures, s.limits);
   return result;
 }
 
-std::string AcceptanceTable(const AcceptanceResult& r) {
-  std::size_t failed = 0;
-  for (const auto& v : r.verdicts) failed += v.pass ? 0 : 1;
-  std::string text = fmt::format("acceptance: {} ({} limits, {} failed)\n",
-                                 failed == 0 ? "PASS" : "FAIL", r.verdicts.size(), failed);
-  text += fmt::format("  {:<32} {:>14} {:>12}  {:<10} {:<18} {}\n", "figure", "value", "±1σ",
-                      "unit", "limit", "result");
-  for (const auto& v : r.verdicts) {
-    text += fmt::format("  {:<32} {:>14.6g} {:>12.3g}  {:<10} {:<18} {}\n", v.figure->name,
-                        v.figure->value, v.figure->uncertainty, v.figure->unit, LimitText(v.limit),
-                        v.pass ? "pass" : "FAIL");
-  }
-  return text;
-}
+std::string AcceptanceTable(const AcceptanceResult& r) { return VerdictTable(r.verdicts); }
 
 AcceptanceScenario ParseAcceptanceScenario(std::string_view text, const std::string& source) {
   const toml::table root = ParseToml(text, source);
@@ -208,28 +159,7 @@ AcceptanceScenario ParseAcceptanceScenario(std::string_view text, const std::str
     if (auto v = tests.Boolean("step_response")) s.step_response = *v;
     tests.Finish();
   }
-  // [limits]: "figure" = { min = …, max = … } or { max_abs = … }, in the figure's unit. A
-  // file with a [limits] table replaces the built-in limits.
-  TomlTableReader limits = top.Table("limits");
-  if (const toml::table* table = root["limits"].as_table()) {
-    s.limits.clear();
-    for (const auto& [key, node] : *table) {
-      const std::string name(key.str());
-      const std::string where = limits.Where(name);
-      TomlTableReader entry = limits.Table(name);
-      AcceptanceLimit limit{name, entry.Number("min"), entry.Number("max"), where};
-      if (auto m = entry.Number("max_abs")) {
-        if (limit.low || limit.high) entry.Fail("max_abs", "give max_abs or min/max, not both");
-        if (*m < 0) entry.Fail("max_abs", "must be >= 0");
-        limit.low = -*m;
-        limit.high = *m;
-      }
-      entry.Finish();
-      if (!limit.low && !limit.high) entry.Fail("", "give min, max or max_abs");
-      if (limit.low && limit.high && *limit.low > *limit.high) entry.Fail("min", "must be <= max");
-      s.limits.push_back(limit);
-    }
-  }
+  if (auto limits = ReadLimits(root, top)) s.limits = std::move(*limits);
   top.Finish();
   return s;
 }
@@ -247,16 +177,7 @@ JobOutput AcceptanceOutput(AcceptanceScenario scenario, std::optional<std::uint6
       "and servo tests of one gyro, dynamic tests of a rate gyro\n\n{}",
       scenario.site.latitude_rad * 180.0 / 3.14159265358979323846, scenario.header.seed,
       AcceptanceTable(result));
-  nlohmann::json verdicts = nlohmann::json::array();
-  for (const auto& v : result.verdicts) {
-    verdicts.push_back({{"figure", v.figure->name},
-                        {"value", v.figure->value},
-                        {"unit", v.figure->unit},
-                        {"min", v.limit.low ? nlohmann::json(*v.limit.low) : nlohmann::json()},
-                        {"max", v.limit.high ? nlohmann::json(*v.limit.high) : nlohmann::json()},
-                        {"pass", v.pass}});
-  }
-  out.details["acceptance"] = {{"pass", result.pass()}, {"limits", verdicts}};
+  out.details["acceptance"] = VerdictsJson(result.verdicts);
   out.figures = std::move(result.figures);
   out.record = std::move(result.six_position_record);
   return out;

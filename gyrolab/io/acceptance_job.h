@@ -17,17 +17,11 @@
 #include "gyrolab/earth/site.h"
 #include "gyrolab/instruments/gyro/floated_gyro_parameters.h"
 #include "gyrolab/instruments/gyro/rate_gyro_parameters.h"
+#include "gyrolab/io/acceptance_limits.h"
 #include "gyrolab/io/scenario_jobs.h"
 #include "gyrolab/io/scenario_sections.h"
 
 namespace gyrolab::io {
-
-// A limit on one figure, in the figure's unit: low ≤ value ≤ high (either may be absent).
-struct AcceptanceLimit {
-  std::string figure;  // e.g. "six_position.MU_IA"
-  std::optional<double> low, high;
-  std::string where;  // "file:line:column: " of the limit, for messages
-};
 
 struct AcceptanceScenario {
   ScenarioHeader header{"acceptance test of a navigation-grade floated gyro", "gyro-acceptance", 1};
@@ -42,12 +36,6 @@ struct AcceptanceScenario {
 // The navigation-grade floated gyro at the test lab (40.88° N) with its acceptance limits.
 AcceptanceScenario DefaultAcceptanceScenario();
 AcceptanceScenario ParseAcceptanceScenario(std::string_view text, const std::string& source);
-
-struct AcceptanceVerdict {
-  const Figure* figure = nullptr;
-  AcceptanceLimit limit;
-  bool pass = false;
-};
 
 struct AcceptanceResult {
   Figures figures;  // "<test>.<figure>", with truth

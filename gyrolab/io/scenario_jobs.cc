@@ -5,6 +5,7 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/io/accel_sled_job.h"
+#include "gyrolab/io/accel_tilt_job.h"
 #include "gyrolab/io/acceptance_job.h"
 #include "gyrolab/io/drift_run_job.h"
 #include "gyrolab/io/dynamic_test_run.h"
@@ -73,6 +74,10 @@ constexpr ScenarioJob kJobs[] = {
      &RunTorquerLinearityScenario},
     {"accel-sled", "sled test of an accelerometer: K0, dK1, K2, K3 and miss distance (p. 54)",
      &RunAccelSledScenario},
+    {"accel-tilt", "four-point tilt and hinge-axis tests of an accelerometer (pp. 56-59)",
+     &RunAccelTiltScenario},
+    {"accel-acceptance", "acceptance test of an accelerometer on the dividing head (pp. 56-59)",
+     &RunAccelAcceptanceScenario},
 };
 
 std::string KnownProcedures() {

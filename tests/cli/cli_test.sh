@@ -767,5 +767,33 @@ expect_fail accel_sled_kind "sled_kind.csv:2:.*odometer" -- "$gyrolab" reduce ac
 printf '[scenario]\nprocedure = "accel-sled"\n[sled]\nphase_durations_s = [10, 10]\nphase_accelerations_g = [1, -2]\n' >"$work/sled_reverse.toml"
 expect_fail accel_sled_reverses "sled_reverse.toml:4:.*reverse" -- "$gyrolab" run "$work/sled_reverse.toml" --out "$work/out"
 
+# Accelerometer dividing-head scenarios: run, then reduce the written record the same way.
+expect_ok run_accel_tilt -- "$gyrolab" run "$src/scenarios/accel_tilt.toml" --json --out "$work/accel_tilt"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+assert doc["procedure"] == "accel-tilt", doc["procedure"]
+f = {x["name"]: x for x in doc["figures"]}
+# The preset's bias wander (Gauss-Markov 4.85 ug, 300 s) is slower than a batch, so it is not
+# in the figures' sigma (a note says so): bound by 3 x its sigma instead.
+for name, bound in (("tilt.B1_ug", 15), ("tilt.BD_ug", 15), ("tilt.gamma_arcsec", 3),
+                    ("hinge.beta_mrad", 0.015)):
+    x = f[name]
+    assert abs(x["value"] - x["truth"]) < bound, x
+assert any("bias wander" in n for n in doc["quality_flags"]), doc["quality_flags"]
+assert f["tilt.BD_ug"]["unit"] == "ug", f["tilt.BD_ug"]
+PY
+expect_ok reduce_accel_tilt_record -- "$gyrolab" reduce accel-tilt --input "$work/accel_tilt/record.csv" --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+f = {x["name"]: x for x in doc["figures"]}
+assert -45 < f["BD_ug"]["value"] < -25, f["BD_ug"]
+PY
+printf '[scenario]\nprocedure = "accel-acceptance"\n[test]\nrecord_s = 2.0\n[limits]\n"tilt.B9" = { max_abs = 1 }\n' >"$work/accel_bad_limit.toml"
+expect_fail accel_acceptance_unknown_figure "accel_bad_limit.toml:6:.*tilt.B9" -- "$gyrolab" run "$work/accel_bad_limit.toml" --out "$work/out"
+printf '[scenario]\nprocedure = "accel-tilt"\n[dividing_head]\ntilt_axis = "IA"\n' >"$work/accel_bad_axis.toml"
+expect_fail accel_tilt_bad_axis "accel_bad_axis.toml:4:.*tilt_axis" -- "$gyrolab" run "$work/accel_bad_axis.toml" --out "$work/out"
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

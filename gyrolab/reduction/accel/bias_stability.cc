@@ -83,8 +83,8 @@ Figures DayToDayStability::ToFigures() const {
   Add(f, "B1_stability", ToUg(bias.std.value), ToUg(bias.std.uncertainty), "ug",
       "day-to-day bias stability (1σ of B1 over cold starts)");
   Add(f, "B1_spread", ToUg(bias.max - bias.min), std::nan(""), "ug", "max − min of B1");
-  Add(f, "S_mean", (scale_factor_mean * u::A / u::m_per_s2).in(u::mA / u::g0),
-      (scale_factor.mean.uncertainty * scale_factor_mean * u::A / u::m_per_s2).in(u::mA / u::g0),
+  Add(f, "S_mean", (scale_factor_mean * u::A / u::m_per_s2).in(u::mA_per_g),
+      (scale_factor.mean.uncertainty * scale_factor_mean * u::A / u::m_per_s2).in(u::mA_per_g),
       "mA/g", "mean scale factor over the sessions");
   Add(f, "S_stability", ToPpm(scale_factor.std.value), ToPpm(scale_factor.std.uncertainty), "ppm",
       "day-to-day scale-factor stability (1σ)");

@@ -218,7 +218,7 @@ Figures FourPointTiltResult::ToFigures() const {
     f.description = std::move(description);
     figures.push_back(std::move(f));
   };
-  const auto mA_per_g = u::mA / u::g0;
+  const auto mA_per_g = u::mA_per_g;
   const auto per_si = u::A / u::m_per_s2;
   add("S", (scale_factor.value * per_si).in(mA_per_g),
       (scale_factor.uncertainty * per_si).in(mA_per_g), "mA/g", "scale factor ½√(ΔI0² + ΔI90²)");
@@ -226,8 +226,8 @@ Figures FourPointTiltResult::ToFigures() const {
     const double g = (e.value * u::m_per_s2).in(u::g0);
     const double sg = (e.uncertainty * u::m_per_s2).in(u::g0);
     add(name, g, sg, "g", what);
-    add(name + "_ppt4", (e.value * u::m_per_s2 / u::g0).in(kPartsIn1e4),
-        (e.uncertainty * u::m_per_s2 / u::g0).in(kPartsIn1e4), "parts in 10^4",
+    add(name + "_ppt4", (e.value * u::m_per_s2 / u::g0).in(u::parts_per_10k),
+        (e.uncertainty * u::m_per_s2 / u::g0).in(u::parts_per_10k), "parts in 10^4",
         what + ", parts in 10,000 of 1 g");
     add(name + "_ug", (e.value * u::m_per_s2).in(u::ug), (e.uncertainty * u::m_per_s2).in(u::ug),
         "ug", what);

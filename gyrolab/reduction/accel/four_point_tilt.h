@@ -45,10 +45,6 @@
 
 namespace gyrolab::reduction {
 
-// Part in 10,000 (bias and linearity errors as a fraction of 1 g, p. 56). Kept here rather than
-// in core/units.h so that this branch does not rebuild every file; belongs in units.h.
-inline constexpr units::Dimensionless kPartsIn1e4 = units::Dimensionless::FromSi(1e-4);
-
 // How a dividing-head record is read; shared by the tilt and the hinge-axis reductions.
 struct DialRecordOptions {
   std::string current_channel = "torquer_current";  // force-coil current, A

@@ -106,7 +106,7 @@ std::string HingeAxisResult::Report() const {
   std::string out = "Hinge axis error (Kearfott 1967, p. 59)\n";
   out += FigureTable(ToFigures());
   out += fmt::format("\nscale factor used: {:.7g} mA/g\n",
-                     (scale_factor.value * u::A / u::m_per_s2).in(u::mA / u::g0));
+                     (scale_factor.value * u::A / u::m_per_s2).in(u::mA_per_g));
   out += "dial positions (rotation about IA; 0° HA up)\n";
   for (const DialPosition& p : positions) {
     out += fmt::format("  {:>8g}° {:>7} samples  I = {:.9f} mA  ± {:.3g}\n",

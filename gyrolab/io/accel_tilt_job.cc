@@ -1,0 +1,247 @@
+#include "gyrolab/io/accel_tilt_job.h"
+
+#include <cmath>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "gyrolab/core/error.h"
+#include "gyrolab/core/random.h"
+#include "gyrolab/core/units.h"
+#include "gyrolab/instruments/accel/captured_pendulous_accel.h"
+#include "gyrolab/lab/dividing_head.h"
+#include "gyrolab/lab/rig.h"
+#include "gyrolab/procedures/run.h"
+#include "gyrolab/reduction/accel/bias_stability.h"
+#include "gyrolab/reduction/accel/four_point_tilt.h"
+#include "gyrolab/reduction/accel/hinge_axis.h"
+
+namespace gyrolab::io {
+namespace {
+
+namespace red = gyrolab::reduction;
+using instruments::PendulousAccelParameters;
+
+// The dividing head's axis is horizontal east-west; at dial 0 IA points north. Columns of the
+// case mounting R_tc in table axes (x = zero mark N, y = Up, z = the axis, E), case axes
+// (IA, PA, HA = IA × PA):
+//   tilt about HA: IA = x, PA = y (PA up at dial 0), HA = z;
+//   tilt about PA: IA = x, PA = z, HA = −y (HA down at dial 0);
+//   about IA (hinge test): IA = z, PA = x, HA = y (HA up at dial 0).
+enum class HeadAxis { kHa, kPa, kIa };
+
+lab::DividingHeadParameters Head(const AccelTiltScenario& s, HeadAxis axis, bool ideal) {
+  lab::DividingHeadParameters head = s.head;
+  head.site = s.site;
+  head.geometry.axis_n = Eigen::Vector3d(0, 1, 0);
+  head.geometry.zero_mark_n = Eigen::Vector3d(1, 0, 0);
+  const Eigen::Vector3d x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+  head.geometry.case_ia_t = axis == HeadAxis::kIa ? z : x;
+  head.geometry.case_oa_t = axis == HeadAxis::kHa ? y : axis == HeadAxis::kPa ? z : x;
+  if (ideal) {
+    head.dial_error_offset = head.dial_eccentricity = 0.0;
+  }
+  return head;
+}
+
+// One procedure on the accelerometer mounted on the head; `ideal`: no bias noise, no dial
+// errors (the truth run).
+records::TestRecord Simulate(const AccelTiltScenario& s, const PendulousAccelParameters& p,
+                             HeadAxis axis, const procedures::Procedure& procedure,
+                             std::uint64_t seed, bool ideal) {
+  const double meter_period_s = 1.0 / s.dial.sample_rate_hz;
+  PendulousAccelParameters instrument = p;
+  if (ideal) instrument.velocity_random_walk = instrument.markov_sigma = 0.0;
+  const lab::TestRig rig =
+      lab::Mount(instruments::BuildPendulousAccel(instrument, s.accelerometer.rung, "accel"),
+                 std::make_shared<lab::DividingHead>("head", Head(s, axis, ideal)), s.site,
+                 {{"torquer_current", SecondsToNs(meter_period_s)}});
+  procedures::RunOptions run;
+  run.simulator = s.simulator;
+  run.seed = seed;
+  run.readouts = {{"torquer_current", 0, "torquer_current"}, {"head_angle", 0, "head_angle_rad"}};
+  // An accelerometer's truth probe is its bias noise (the default probes a gyro's drift).
+  run.truth = {{"bias_noise", 0, "true_bias_noise"}};
+  records::TestRecord record = procedures::Run(procedure, rig, run);
+  record.source = ideal ? "simulation without noise" : "simulation";
+  return record;
+}
+
+red::DialRecordOptions RecordOptions(const AccelTiltScenario& s) {
+  red::DialRecordOptions o;
+  o.batches = s.batches;
+  // Samples at the loop's largest current are saturated (capture lost): refused.
+  const double capacity = s.accelerometer.parameters.CurrentCapacity();
+  o.current_limit_A = std::isfinite(capacity) ? capacity : 0.0;
+  return o;
+}
+
+// Truth of each figure: the figure of the same name reduced from the truth run.
+Figures WithTruth(Figures measured, const Figures& truth, bool all = true,
+                  const std::vector<std::string>& names = {}) {
+  for (Figure& f : measured) {
+    bool wanted = all;
+    for (const auto& n : names) wanted = wanted || f.name == n;
+    if (!wanted) continue;
+    for (const Figure& t : truth) {
+      if (t.name == f.name) f.truth = t.value;
+    }
+  }
+  return measured;
+}
+
+struct FourPoint {
+  red::FourPointTiltResult measured, truth;
+  records::TestRecord record;
+};
+
+FourPoint RunFourPoint(const AccelTiltScenario& s, const PendulousAccelParameters& p,
+                       std::uint64_t seed) {
+  const HeadAxis axis = s.tilt_about_pa ? HeadAxis::kPa : HeadAxis::kHa;
+  const procedures::Procedure procedure = procedures::FourPointTiltTest(s.dial);
+  FourPoint r;
+  r.record = Simulate(s, p, axis, procedure, seed, false);
+  r.measured = red::ReduceFourPointTilt(r.record, RecordOptions(s));
+  r.truth = red::ReduceFourPointTilt(Simulate(s, p, axis, procedure, seed, true), RecordOptions(s));
+  return r;
+}
+
+}  // namespace
+
+bool AccelTiltJobResult::pass() const { return AllPass(verdicts); }
+
+AccelTiltJobResult RunAccelTiltJob(const AccelTiltScenario& s) {
+  AccelTiltJobResult result;
+  const PendulousAccelParameters& p = s.accelerometer.parameters;
+  std::uint64_t run_index = 0;
+  auto next_seed = [&] { return DeriveSeed(s.seed, run_index++); };
+
+  // Batch means see correlation shorter than a batch only: a Gauss-Markov bias wander slower
+  // than that shifts whole positions and is not in the σ of the tilt figures.
+  const double batch_s = s.dial.record_s / s.batches;
+  if (p.markov_sigma > 0.0 && p.markov_correlation_time > batch_s) {
+    result.notes.push_back(fmt::format(
+        "bias wander (Gauss-Markov σ {:.3g} ug, τ {:.3g} s) is slower than a batch ({:.3g} s): "
+        "the σ of the tilt and hinge figures does not include it; the day-to-day stability "
+        "does",
+        (p.markov_sigma * units::m_per_s2).in(units::ug), p.markov_correlation_time, batch_s));
+  }
+  FourPoint tilt = RunFourPoint(s, p, next_seed());
+  AppendPrefixed(result.figures, WithTruth(tilt.measured.ToFigures(), tilt.truth.ToFigures()),
+                 "tilt");
+  AppendPrefixedNotes(result.notes, tilt.measured.quality_flags, "tilt");
+
+  if (s.hinge) {
+    const procedures::Procedure procedure = procedures::HingeAxisTest(s.dial);
+    const std::uint64_t seed = next_seed();
+    red::HingeAxisOptions options;
+    options.record = RecordOptions(s);
+    options.scale_factor = tilt.measured.scale_factor;
+    const red::HingeAxisResult hinge =
+        red::ReduceHingeAxis(Simulate(s, p, HeadAxis::kIa, procedure, seed, false), options);
+    options.scale_factor = tilt.truth.scale_factor;
+    const red::HingeAxisResult truth =
+        red::ReduceHingeAxis(Simulate(s, p, HeadAxis::kIa, procedure, seed, true), options);
+    AppendPrefixed(result.figures, WithTruth(hinge.ToFigures(), truth.ToFigures()), "hinge");
+    AppendPrefixedNotes(result.notes, hinge.quality_flags, "hinge");
+  }
+
+  if (s.cold_starts >= 2) {
+    // Each cold start restarts the bias noise from a new seed; the mean of the series has a
+    // truth, its scatter is the noise's.
+    std::vector<red::TiltSession> sessions, truths;
+    sessions.push_back({"start 1", 0.0, p.temperature, tilt.measured});
+    truths.push_back({"start 1", 0.0, p.temperature, tilt.truth});
+    for (int k = 1; k < s.cold_starts; ++k) {
+      const FourPoint r = RunFourPoint(s, p, next_seed());
+      const std::string label = fmt::format("start {}", k + 1);
+      sessions.push_back({label, 0.0, p.temperature, r.measured});
+      truths.push_back({label, 0.0, p.temperature, r.truth});
+    }
+    const red::DayToDayStability d = red::ReduceDayToDay(sessions);
+    AppendPrefixed(result.figures,
+                   WithTruth(d.ToFigures(), red::ReduceDayToDay(truths).ToFigures(), false,
+                             {"B1_mean", "S_mean"}),
+                   "day_to_day");
+    AppendPrefixedNotes(result.notes, d.quality_flags, "day to day");
+  }
+
+  if (!s.soak_temperatures_K.empty()) {
+    std::vector<red::TiltSession> sessions, truths;
+    for (double temperature : s.soak_temperatures_K) {
+      PendulousAccelParameters soaked = p;
+      soaked.temperature = temperature;
+      const FourPoint r = RunFourPoint(s, soaked, next_seed());
+      const std::string label = fmt::format("soak {:g} K", temperature);
+      sessions.push_back({label, 0.0, temperature, r.measured});
+      truths.push_back({label, 0.0, temperature, r.truth});
+    }
+    AppendPrefixed(result.figures,
+                   WithTruth(red::ReduceTemperatureCoefficients(sessions).ToFigures(),
+                             red::ReduceTemperatureCoefficients(truths).ToFigures()),
+                   "temperature");
+  }
+
+  if (s.continuous_stretches >= 2) {
+    procedures::ContinuousZeroOptions options;
+    options.dial = s.dial;
+    options.stretches = s.continuous_stretches;
+    options.step_rad = s.step_rad;
+    const procedures::Procedure procedure = procedures::ContinuousZeroRun(options);
+    const HeadAxis axis = s.tilt_about_pa ? HeadAxis::kPa : HeadAxis::kHa;
+    const std::uint64_t seed = next_seed();
+    const red::ContinuousZeroStability c =
+        red::ReduceContinuousZero(Simulate(s, p, axis, procedure, seed, false),
+                                  tilt.measured.scale_factor.value, RecordOptions(s));
+    const red::ContinuousZeroStability truth =
+        red::ReduceContinuousZero(Simulate(s, p, axis, procedure, seed, true),
+                                  tilt.truth.scale_factor.value, RecordOptions(s));
+    AppendPrefixed(result.figures,
+                   WithTruth(c.ToFigures(), truth.ToFigures(), false, {"V_cont_mean"}),
+                   "continuous");
+  }
+
+  result.verdicts = JudgeLimits(result.figures, s.limits);
+  result.tilt_record = std::move(tilt.record);
+  return result;
+}
+
+namespace {
+
+JobOutput Output(AccelTiltScenario scenario, std::optional<std::uint64_t> seed) {
+  if (seed) scenario.seed = *seed;
+  AccelTiltJobResult result = RunAccelTiltJob(scenario);
+  JobOutput out;
+  out.name = scenario.name;
+  out.procedure = scenario.procedure;
+  out.seed = scenario.seed;
+  out.notes = result.notes;
+  const auto& p = scenario.accelerometer.parameters;
+  out.summary = fmt::format(
+      "site latitude {:.4f}°, seed {}, rung {}: dividing-head tests of a pendulous "
+      "accelerometer (S = {:.4f} mA/g), tilt about {}",
+      scenario.site.latitude_rad * 180.0 / 3.14159265358979323846, scenario.seed,
+      scenario.accelerometer.rung, p.ScaleFactorMilliampPerG(),
+      scenario.tilt_about_pa ? "PA" : "HA");
+  if (scenario.procedure == "accel-acceptance") {
+    out.summary += "\n\n" + VerdictTable(result.verdicts);
+    out.details["acceptance"] = VerdictsJson(result.verdicts);
+  }
+  out.figures = std::move(result.figures);
+  out.record = std::move(result.tilt_record);
+  return out;
+}
+
+}  // namespace
+
+JobOutput RunAccelTiltScenario(std::string_view text, const std::string& source,
+                               std::optional<std::uint64_t> seed) {
+  return Output(ParseAccelTiltScenario(text, source, false), seed);
+}
+
+JobOutput RunAccelAcceptanceScenario(std::string_view text, const std::string& source,
+                                     std::optional<std::uint64_t> seed) {
+  return Output(ParseAccelTiltScenario(text, source, true), seed);
+}
+
+}  // namespace gyrolab::io

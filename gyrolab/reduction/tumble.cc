@@ -324,9 +324,18 @@ TumbleResult ReduceTumbleTest(const records::TestRecord& record, const TumbleOpt
       Fit fit;
       fit.c = A * Y;
       fit.cov = A * U2.asDiagonal() * A.transpose();
+      // The direction of stepping: the sign of the steps within the revolution (CCW: the
+      // angle increases). Stepping both ways averages out a dial error that depends on the
+      // direction of approach (backlash).
+      double turned = 0.0;
+      for (int k = 1; k < n; ++k) {
+        const auto idx = static_cast<std::size_t>(r * n + k);
+        turned += Wrap(step_angle[idx] - step_angle[idx - 1]);
+      }
+      fit.direction = turned < 0.0 ? -1 : +1;
+      (fit.direction > 0 ? result.revolutions_positive : result.revolutions_negative)++;
       fits.push_back(std::move(fit));
     }
-    result.revolutions_positive = segments / n;
   }
 
   // Combine: mean per direction, then the mean of the directions.
@@ -335,10 +344,16 @@ TumbleResult ReduceTumbleTest(const records::TestRecord& record, const TumbleOpt
     (f.direction < 0 ? negative : positive).push_back(&f);
     all.push_back(&f);
   }
-  Fit combined;
-  if (!positive.empty() && !negative.empty()) {
-    const Fit fp = Average(positive), fn = Average(negative);
+  const bool both_ways = !positive.empty() && !negative.empty();
+  Fit combined, fp, fn;
+  if (both_ways) {
+    fp = Average(positive);
+    fn = Average(negative);
     combined = Average({&fp, &fn});
+  } else {
+    combined = Average(all);
+  }
+  if (both_ways && !result.stepped) {
     // Lag: phase of the first harmonic turns by +ωτ for increasing angle, −ωτ for decreasing.
     const double phase_p = std::atan2(fp.c(2), fp.c(1)), phase_n = std::atan2(fn.c(2), fn.c(1));
     double rate = 0.0;
@@ -357,13 +372,10 @@ TumbleResult ReduceTumbleTest(const records::TestRecord& record, const TumbleOpt
     if (phase_sigma < 0.1) {
       result.lag_time = {Wrap(phase_p - phase_n) / (2.0 * rate), phase_sigma / (2.0 * rate)};
     }
-  } else {
-    combined = Average(all);
-    if (!result.stepped) {
-      result.quality_flags.push_back(
-          "the table turned one way only: the capture loop's lag and table-rate leakage do not "
-          "cancel (record CW and CCW revolutions)");
-    }
+  } else if (!both_ways && !result.stepped) {
+    result.quality_flags.push_back(
+        "the table turned one way only: the capture loop's lag and table-rate leakage do not "
+        "cancel (record CW and CCW revolutions)");
   }
 
   const double g = record.site.LocalGravity();
@@ -463,10 +475,10 @@ std::string TumbleResult::Report() const {
   std::string out = fmt::format(
       "Tumble test, table axis {}, {} (IEEE Std 517 practice; docs/tumble-test.md)\n",
       configuration == TumbleConfiguration::kPolar ? "polar" : "equatorial (east-west)",
-      stepped
-          ? fmt::format("{} revolutions of {} steps", revolutions_positive, steps_per_revolution)
-          : fmt::format("{} CCW and {} CW revolutions", revolutions_positive,
-                        revolutions_negative));
+      stepped ? fmt::format("{} CCW and {} CW revolutions of {} steps", revolutions_positive,
+                            revolutions_negative, steps_per_revolution)
+              : fmt::format("{} CCW and {} CW revolutions", revolutions_positive,
+                            revolutions_negative));
   out += FigureTable(ToFigures());
   out += QualityFlagText(quality_flags);
   return out;

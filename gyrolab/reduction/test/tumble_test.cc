@@ -210,7 +210,9 @@ TEST(TumbleReduction, NoisyRecordsWithinThreeSigmaOverSeeds) {
   EXPECT_NEAR(chi2 / count, 1.0, 0.45);
 }
 
-records::TestRecord Steps(const Gyro& gy, int n, int revolutions, double spacing_error = 0.0) {
+// Revolutions of n equal steps; with `both_ways` the second half steps backwards (CW).
+records::TestRecord Steps(const Gyro& gy, int n, int revolutions, double spacing_error = 0.0,
+                          bool both_ways = false) {
   records::TestRecord r;
   r.procedure = "tumble-polar";
   r.site.latitude_rad = 40.88 * kPi / 180.0;
@@ -220,7 +222,8 @@ records::TestRecord Steps(const Gyro& gy, int n, int revolutions, double spacing
   int position = 0;
   for (int rev = 0; rev < revolutions; ++rev) {
     for (int k = 0; k < n; ++k) {
-      double theta = 2 * kPi * k / n;
+      const double sense = both_ways && 2 * rev >= revolutions ? -1.0 : 1.0;
+      double theta = sense * 2 * kPi * k / n;
       if (k == 1) theta += spacing_error;
       records::Segment seg;
       seg.position = ++position;
@@ -244,6 +247,19 @@ TEST(TumbleReduction, EqualStepsAreExactWithoutNoise) {
   const TumbleResult r = ReduceTumbleTest(record, Options(gy));
   EXPECT_TRUE(r.stepped);
   EXPECT_EQ(r.steps_per_revolution, 12);
+  ExpectRecovers(gy, r, 1e-15, record.site.LocalGravity());
+  EXPECT_EQ(r.revolutions_positive, 2);
+  EXPECT_EQ(r.revolutions_negative, 0);
+}
+
+TEST(TumbleReduction, StepsBothWaysAreSplitIntoCcwAndCwRevolutions) {
+  const Gyro gy;
+  const records::TestRecord record = Steps(gy, 12, 4, 0.0, true);
+  const TumbleResult r = ReduceTumbleTest(record, Options(gy));
+  EXPECT_TRUE(r.stepped);
+  EXPECT_EQ(r.revolutions_positive, 2);
+  EXPECT_EQ(r.revolutions_negative, 2);
+  EXPECT_TRUE(std::isnan(r.lag_time.value));  // a still table has no loop lag
   ExpectRecovers(gy, r, 1e-15, record.site.LocalGravity());
 }
 

@@ -4,6 +4,8 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/io/accel_centrifuge_job.h"
+#include "gyrolab/io/accel_linearity_job.h"
 #include "gyrolab/io/accel_sled_job.h"
 #include "gyrolab/io/accel_tilt_job.h"
 #include "gyrolab/io/acceptance_job.h"
@@ -78,6 +80,10 @@ constexpr ScenarioJob kJobs[] = {
      &RunAccelTiltScenario},
     {"accel-acceptance", "acceptance test of an accelerometer on the dividing head (pp. 56-59)",
      &RunAccelAcceptanceScenario},
+    {"accel-linearity", "multi-point tilt of an accelerometer: linearity, two-cycle, eq 101 fit",
+     &RunAccelLinearityScenario},
+    {"accel-centrifuge", "centrifuge test of an accelerometer beyond 1 g: K2, K3 (p. 61)",
+     &RunAccelCentrifugeScenario},
 };
 
 std::string KnownProcedures() {

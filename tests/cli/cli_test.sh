@@ -795,5 +795,42 @@ expect_fail accel_acceptance_unknown_figure "accel_bad_limit.toml:6:.*tilt.B9" -
 printf '[scenario]\nprocedure = "accel-tilt"\n[dividing_head]\ntilt_axis = "IA"\n' >"$work/accel_bad_axis.toml"
 expect_fail accel_tilt_bad_axis "accel_bad_axis.toml:4:.*tilt_axis" -- "$gyrolab" run "$work/accel_bad_axis.toml" --out "$work/out"
 
+# Accelerometer linearity and centrifuge scenarios: run, then reduce the written record.
+expect_ok run_accel_linearity -- "$gyrolab" run "$src/scenarios/accel_linearity.toml" --json --out "$work/accel_lin"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+assert doc["procedure"] == "accel-linearity", doc["procedure"]
+f = {x["name"]: x for x in doc["figures"]}
+# K2 = the injected 15 ug/g^2 plus the preset's own K2 and demagnetizing terms
+assert abs(f["fit.K2"]["truth"] - 35) < 1, f["fit.K2"]
+assert abs(f["linearity.BD"]["value"] - f["linearity.BD"]["truth"]) < 15, f["linearity.BD"]
+PY
+expect_ok reduce_accel_linearity_record -- "$gyrolab" reduce accel-linearity --input "$work/accel_lin/record.csv" --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+doc = json.load(open(sys.argv[1]))
+assert len(doc["points"]) == 24, len(doc["points"])
+f = {x["name"]: x for x in doc["figures"]}
+assert 30 < f["fit_K2"]["value"] < 40, f["fit_K2"]
+PY
+expect_ok run_accel_centrifuge -- "$gyrolab" run "$src/scenarios/accel_centrifuge.toml" --json --out "$work/accel_cen"
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+f = {x["name"]: x for x in json.load(open(sys.argv[1]))["figures"]}
+assert abs(f["centrifuge.K2"]["truth"] - 35) < 1, f["centrifuge.K2"]
+assert abs(f["centrifuge.max_input"]["value"] - 10) < 1e-6, f["centrifuge.max_input"]
+PY
+expect_ok reduce_accel_centrifuge_record -- "$gyrolab" reduce accel-centrifuge --input "$work/accel_cen/record.csv" --radius 1.0 --json
+python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
+import json, sys
+f = {x["name"]: x for x in json.load(open(sys.argv[1]))["figures"]}
+assert 30 < f["K2"]["value"] < 40, f["K2"]
+PY
+printf '[scenario]\nprocedure = "accel-centrifuge"\n[centrifuge]\nradius_m = 0.0\n' >"$work/accel_cen_zero.toml"
+expect_fail accel_centrifuge_zero_radius "accel_cen_zero.toml:4:.*radius_m" -- "$gyrolab" run "$work/accel_cen_zero.toml" --out "$work/out"
+printf '[scenario]\nprocedure = "accel-linearity"\n[test]\nstep_deg = 7\n' >"$work/accel_lin_step.toml"
+expect_fail accel_linearity_bad_step "accel_lin_step.toml:4:.*step_deg" -- "$gyrolab" run "$work/accel_lin_step.toml" --out "$work/out"
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -1,0 +1,123 @@
+// The centrifuge scenario of an accelerometer (accel_centrifuge_scenario.h).
+#include "gyrolab/io/accel_centrifuge_scenario.h"
+
+#include <cmath>
+
+#include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
+#include "gyrolab/io/scenario_sections.h"
+#include "gyrolab/io/toml_reader.h"
+
+namespace gyrolab::io {
+namespace u = gyrolab::units;
+namespace {
+
+// [test] keys shared by both tests: settle_s, record_s, sample_rate_hz, batches.
+void ReadTiming(TomlTableReader& test, double& settle_s, double& record_s, double& rate_hz,
+                int& batches) {
+  if (auto v = test.Number("settle_s")) settle_s = *v;
+  if (auto v = test.Number("record_s")) record_s = *v;
+  if (auto v = test.Number("sample_rate_hz")) rate_hz = *v;
+  if (auto v = test.Integer("batches")) {
+    if (*v < 2 || *v > 1000) test.Fail("batches", "must be 2 to 1000");
+    batches = static_cast<int>(*v);
+  }
+  // Each batch needs at least two samples.
+  if (record_s * rate_hz < 2.0 * batches) {
+    test.Fail("record_s", "gives fewer than 2 samples per batch: raise record_s or lower batches");
+  }
+}
+
+template <class Options>
+void Validate(TomlTableReader& test, const Options& options) {
+  try {
+    options.Validate();
+  } catch (const ParameterError& e) {
+    throw ConfigError(test.Where("") + "[test]: " + e.what());
+  }
+}
+
+}  // namespace
+
+std::vector<double> AccelCentrifugeScenario::Rates() const {
+  std::vector<double> rates;
+  for (double n : levels_g) rates.push_back(std::sqrt(n * u::g0.si() / centrifuge.radius_m));
+  return rates;
+}
+
+AccelCentrifugeScenario DefaultAccelCentrifugeScenario() {
+  AccelCentrifugeScenario s;
+  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.simulator.step_ns = 1'000'000;
+  s.test.settle_s = 1.0;
+  s.test.record_s = 10.0;
+  return s;
+}
+
+AccelCentrifugeScenario ParseAccelCentrifugeScenario(std::string_view text,
+                                                     const std::string& source) {
+  const toml::table root = ParseToml(text, source);
+  AccelCentrifugeScenario s = DefaultAccelCentrifugeScenario();
+  TomlTableReader top(&root, "", source);
+  ScenarioHeader header{s.name, s.procedure, s.seed};
+  ReadScenarioHeader(top.Table("scenario"), s.procedure, header);
+  s.name = header.name;
+  s.seed = header.seed;
+  ReadSite(top.Table("site"), s.site);
+  ReadAccelerometer(top.Table("accelerometer"), s.accelerometer);
+
+  TomlTableReader arm = top.Table("centrifuge");
+  if (arm.present()) {
+    if (auto r = arm.Number("radius_m")) {
+      if (!(*r > 0 && *r <= 100)) {
+        arm.Fail("radius_m",
+                 "[centrifuge] radius_m must be > 0 (and <= 100) m: the distance from the spin "
+                 "axis to the accelerometer's proof mass");
+      }
+      s.centrifuge.radius_m = *r;
+    }
+    if (auto v = arm.Number("radius_error_m")) {
+      if (!(std::fabs(*v) < 0.1 * s.centrifuge.radius_m)) {
+        arm.Fail("radius_error_m", "must be below a tenth of radius_m");
+      }
+      s.centrifuge.radius_error_m = *v;
+    }
+    if (auto v = arm.Number("rate_scale_error_ppm")) {
+      if (!(std::fabs(*v) < 1e5)) arm.Fail("rate_scale_error_ppm", "must be below 1e5 ppm");
+      s.centrifuge.rate_scale_error = (*v * u::ppm).si();
+    }
+    ReadSi(arm, "rate_offset_deg_per_s", u::deg_per_s, s.centrifuge.rate_offset);
+    ReadSi(arm, "radius_sigma_m", u::m, s.radius_sigma_m, Rule::kNonNegative);
+    ReadSi(arm, "rate_sigma_deg_per_s", u::deg_per_s, s.rate_sigma, Rule::kNonNegative);
+    arm.Finish();
+  }
+
+  TomlTableReader test = top.Table("test");
+  if (test.present()) {
+    if (auto levels = test.NumberArray("levels_g")) {
+      if (levels->size() < 4) {
+        test.Fail("levels_g", "needs 4 or more levels to fit K0, K1, K2, K3");
+      }
+      for (double n : *levels) {
+        if (!(n > 0 && n <= 1000)) test.Fail("levels_g", "each level must be in (0, 1000] g");
+      }
+      s.levels_g = *levels;
+    }
+    ReadTiming(test, s.test.settle_s, s.test.record_s, s.test.sample_rate_hz, s.batches);
+    test.Finish();
+  }
+  s.test.rates_rad_per_s = s.Rates();
+  for (double w : s.test.rates_rad_per_s) {
+    if (!(w <= s.centrifuge.max_rate)) {
+      test.Fail("levels_g",
+                "needs an arm rate above the centrifuge's 100 rad/s: lower the "
+                "levels or lengthen radius_m");
+    }
+  }
+  Validate(test, s.test);
+  ReadSimulator(top.Table("simulation"), s.simulator);
+  top.Finish();
+  return s;
+}
+
+}  // namespace gyrolab::io

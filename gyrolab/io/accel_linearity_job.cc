@@ -1,0 +1,169 @@
+#include "gyrolab/io/accel_linearity_job.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
+#include "gyrolab/instruments/accel/captured_pendulous_accel.h"
+#include "gyrolab/io/acceptance_limits.h"
+#include "gyrolab/lab/dividing_head.h"
+#include "gyrolab/lab/rig.h"
+#include "gyrolab/procedures/run.h"
+
+namespace gyrolab::io {
+namespace {
+
+namespace ra = gyrolab::reduction::accel;
+using instruments::PendulousAccelParameters;
+
+// The dividing head of the tilt job (accel_tilt_job.cc): axis horizontal east-west, at dial 0
+// IA points north. Case mounting R_tc in table axes (x = zero mark N, y = Up, z = the axis):
+//   tilt about HA: IA = x, PA = y (PA up at dial 0), HA = z:  f_c = g (sin α, cos α, 0);
+//   tilt about PA: IA = x, PA = −z, HA = y (HA up at dial 0): f_c = g (sin α, 0, cos α), the
+//   convention of `gyrolab reduce accel-linearity --tilt-axis pendulous`.
+lab::DividingHeadParameters Head(const AccelLinearityScenario& s, bool ideal) {
+  lab::DividingHeadParameters head = s.head;
+  head.site = s.site;
+  head.geometry.axis_n = Eigen::Vector3d(0, 1, 0);
+  head.geometry.zero_mark_n = Eigen::Vector3d(1, 0, 0);
+  head.geometry.case_ia_t = Eigen::Vector3d(1, 0, 0);
+  head.geometry.case_oa_t = s.tilt_about_pa ? Eigen::Vector3d(0, 0, -1) : Eigen::Vector3d(0, 1, 0);
+  if (ideal) head.dial_error_offset = head.dial_eccentricity = 0.0;
+  return head;
+}
+
+// The multi-point tilt on the accelerometer mounted on the head; `ideal`: no bias noise, no
+// dial errors (the truth run).
+records::TestRecord Simulate(const AccelLinearityScenario& s, std::uint64_t seed, bool ideal) {
+  PendulousAccelParameters instrument = s.accelerometer.parameters;
+  if (ideal) instrument.velocity_random_walk = instrument.markov_sigma = 0.0;
+  const double meter_period_s = 1.0 / s.test.sample_rate_hz;
+  const lab::TestRig rig =
+      lab::Mount(instruments::BuildPendulousAccel(instrument, s.accelerometer.rung, "accel"),
+                 std::make_shared<lab::DividingHead>("head", Head(s, ideal)), s.site,
+                 {{"torquer_current", SecondsToNs(meter_period_s)}});
+  procedures::RunOptions run;
+  run.simulator = s.simulator;
+  run.seed = seed;
+  run.readouts = {{"torquer_current", 0, "torquer_current"}, {"head_angle", 0, "head_angle_rad"}};
+  run.truth = {{"bias_noise", 0, "true_bias_noise"}};
+  records::TestRecord record = procedures::Run(procedures::AccelLinearityTest(s.test), rig, run);
+  record.source = ideal ? "simulation without noise" : "simulation";
+  return record;
+}
+
+AccelLinearityReduction Reduce(const AccelLinearityScenario& s, const records::TestRecord& record) {
+  ra::TiltRecordOptions options;
+  options.batches = s.batches;
+  return ReduceAccelLinearity(ra::TiltPointsFromRecord(record, options), s.site.LocalGravity(),
+                              s.tilt_about_pa);
+}
+
+// A noise-free record gives batch-means uncertainties of exactly zero or of round-off size
+// (1e-20 A) at random; the fits refuse a mixture, and weights from round-off would be noise.
+// Below 1e-9 of the largest current a σ is round-off: all points are then taken as noise-free
+// (unweighted fit).
+std::vector<ra::TiltPoint> NoiseFreeAsUnweighted(std::vector<ra::TiltPoint> points) {
+  double largest = 0.0;
+  for (const ra::TiltPoint& p : points) largest = std::max(largest, std::fabs(p.current_A));
+  bool round_off = false;
+  for (const ra::TiltPoint& p : points) {
+    round_off |= !(p.uncertainty_A > 1e-9 * largest);
+  }
+  if (round_off) {
+    for (ra::TiltPoint& p : points) p.uncertainty_A = 0.0;
+  }
+  return points;
+}
+
+}  // namespace
+
+Figures AccelLinearityReduction::ToFigures() const {
+  Figures figures;
+  AppendPrefixed(figures, linearity.ToFigures(), "linearity");
+  AppendPrefixed(figures, fit.ToFigures(), "fit");
+  return figures;
+}
+
+AccelLinearityReduction ReduceAccelLinearity(const std::vector<ra::TiltPoint>& measured, double g,
+                                             bool tilt_about_pa) {
+  const std::vector<ra::TiltPoint> points = NoiseFreeAsUnweighted(measured);
+  AccelLinearityReduction r;
+  r.linearity = ra::ReduceLinearity(points, g);
+  // The eq 101 fit over the same positions (as `gyrolab reduce accel-linearity`): the terms a
+  // tilt about HA (PA) determines.
+  std::vector<ra::ModelFitPoint> fit_points;
+  for (const ra::TiltPoint& p : points) {
+    const double sa = std::sin(p.angle_rad), ca = std::cos(p.angle_rad);
+    ra::ModelFitPoint m;
+    m.specific_force_c =
+        tilt_about_pa ? Eigen::Vector3d(g * sa, 0.0, g * ca) : Eigen::Vector3d(g * sa, g * ca, 0.0);
+    m.current_A = p.current_A;
+    m.uncertainty_A = p.uncertainty_A;
+    m.label = p.label;
+    fit_points.push_back(m);
+  }
+  ra::ModelFitOptions fo;
+  fo.terms = {ra::ModelTerm::kK0, ra::ModelTerm::kK1, ra::ModelTerm::kK2, ra::ModelTerm::kK3};
+  if (tilt_about_pa) {
+    fo.terms.push_back(ra::ModelTerm::kN0);
+    fo.terms.push_back(ra::ModelTerm::kN1);
+  } else {
+    fo.terms.push_back(ra::ModelTerm::kM0);
+    fo.terms.push_back(ra::ModelTerm::kM1);
+  }
+  r.fit = ra::FitModelEquation(fit_points, fo);
+  return r;
+}
+
+AccelLinearityJobResult RunAccelLinearityJob(const AccelLinearityScenario& s) {
+  AccelLinearityJobResult result;
+  const PendulousAccelParameters& p = s.accelerometer.parameters;
+  const double batch_s = s.test.record_s / s.batches;
+  if (p.markov_sigma > 0.0 && p.markov_correlation_time > batch_s) {
+    result.notes.push_back(fmt::format(
+        "bias wander (Gauss-Markov σ {:.3g} ug, τ {:.3g} s) is slower than a batch ({:.3g} s): "
+        "the σ of the linearity and fit figures does not include it",
+        (p.markov_sigma * units::m_per_s2).in(units::ug), p.markov_correlation_time, batch_s));
+  }
+  result.record = Simulate(s, s.seed, false);
+  const AccelLinearityReduction measured = Reduce(s, result.record);
+  const AccelLinearityReduction truth = Reduce(s, Simulate(s, s.seed, true));
+  result.figures = measured.ToFigures();
+  const Figures truths = truth.ToFigures();
+  for (Figure& f : result.figures) {
+    for (const Figure& t : truths) {
+      if (t.name == f.name) f.truth = t.value;
+    }
+  }
+  AppendPrefixedNotes(result.notes, measured.linearity.quality_flags, "linearity");
+  AppendPrefixedNotes(result.notes, measured.fit.quality_flags, "fit");
+  return result;
+}
+
+JobOutput RunAccelLinearityScenario(std::string_view text, const std::string& source,
+                                    std::optional<std::uint64_t> seed) {
+  AccelLinearityScenario scenario = ParseAccelLinearityScenario(text, source);
+  if (seed) scenario.seed = *seed;
+  AccelLinearityJobResult result = RunAccelLinearityJob(scenario);
+  JobOutput out;
+  out.name = scenario.name;
+  out.procedure = scenario.procedure;
+  out.seed = scenario.seed;
+  out.notes = result.notes;
+  out.summary = fmt::format(
+      "site latitude {:.4f}°, seed {}, rung {}: multi-point tilt of a pendulous accelerometer "
+      "(S = {:.4f} mA/g) at {} dial angles, tilt about {}",
+      scenario.site.latitude_rad * 180.0 / 3.14159265358979323846, scenario.seed,
+      scenario.accelerometer.rung, scenario.accelerometer.parameters.ScaleFactorMilliampPerG(),
+      scenario.test.Angles().size(), scenario.tilt_about_pa ? "PA" : "HA");
+  out.figures = std::move(result.figures);
+  out.record = std::move(result.record);
+  return out;
+}
+
+}  // namespace gyrolab::io

@@ -2,6 +2,7 @@
 #include "gyrolab/io/accel_centrifuge_scenario.h"
 
 #include <cmath>
+#include <string>
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
@@ -65,6 +66,9 @@ AccelCentrifugeScenario ParseAccelCentrifugeScenario(std::string_view text,
   s.seed = header.seed;
   ReadSite(top.Table("site"), s.site);
   ReadAccelerometer(top.Table("accelerometer"), s.accelerometer);
+  // The rung-3 loop (500 Hz) needs 10 µs RK4 steps; rung 1 has no dynamics. [simulation]
+  // step_us overrides either.
+  s.simulator.step_ns = s.accelerometer.rung == 3 ? 10'000 : 1'000'000;
 
   TomlTableReader arm = top.Table("centrifuge");
   if (arm.present()) {
@@ -105,6 +109,15 @@ AccelCentrifugeScenario ParseAccelCentrifugeScenario(std::string_view text,
     }
     ReadTiming(test, s.test.settle_s, s.test.record_s, s.test.sample_rate_hz, s.batches);
     test.Finish();
+  }
+  const double capture_range = s.accelerometer.parameters.CaptureRange();
+  for (double n : s.levels_g) {
+    if (std::isfinite(capture_range) && n * u::g0.si() > capture_range) {
+      test.Fail("levels_g", "a level of " + std::to_string(n) +
+                                " g exceeds the accelerometer's capture range of " +
+                                std::to_string(capture_range / u::g0.si()) +
+                                " g: lower the levels or raise [accelerometer] current_limit_mA");
+    }
   }
   s.test.rates_rad_per_s = s.Rates();
   for (double w : s.test.rates_rad_per_s) {

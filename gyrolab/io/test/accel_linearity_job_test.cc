@@ -54,7 +54,7 @@ step_deg = 30.0
 record_s = 2.0
 )";
 
-void ExpectStaticCaptureReduction(const std::string& text, bool about_pa) {
+void ExpectStaticCaptureReduction(const std::string& text, bool about_pa, double absolute = 1e-6) {
   const AccelLinearityScenario s = ParseAccelLinearityScenario(text, "noise-free");
   ASSERT_EQ(s.tilt_about_pa, about_pa);
   const AccelLinearityJobResult r = RunAccelLinearityJob(s);
@@ -78,7 +78,7 @@ void ExpectStaticCaptureReduction(const std::string& text, bool about_pa) {
     if (!std::isfinite(e.value)) continue;
     // Figures that are zero in closed form (e.g. a cross-coupling the axis does not excite)
     // come out at round-off: compared absolutely against the scale of the bias (µg).
-    EXPECT_NEAR(f.value, e.value, 1e-8 * std::fabs(e.value) + 1e-6) << e.name;
+    EXPECT_NEAR(f.value, e.value, 1e-8 * std::fabs(e.value) + absolute) << e.name;
     ASSERT_TRUE(f.truth.has_value()) << e.name;
     EXPECT_NEAR(*f.truth, f.value, 1e-8 * std::fabs(e.value) + 1e-6) << e.name;
   }
@@ -91,6 +91,14 @@ TEST(AccelLinearityJob, NoiseFreeFiguresAreTheReductionOfTheStaticCaptureAboutHa
 TEST(AccelLinearityJob, NoiseFreeFiguresAreTheReductionOfTheStaticCaptureAboutPa) {
   ExpectStaticCaptureReduction(std::string(kNoiseFree) + "[dividing_head]\ntilt_axis = \"PA\"\n",
                                true);
+}
+
+TEST(AccelLinearityJob, NoiseFreeRung3LoopGivesTheStaticCaptureReduction) {
+  // The captured pendulous loop (10 µs steps by default at rung 3) settles to the static
+  // capture in each position: to 1e-4 µg (1e-10 g) after the 1-s settle and 10-µs RK4 steps.
+  std::string text = kNoiseFree;
+  text.insert(text.find("bias_ug"), "rung = 3\n");
+  ExpectStaticCaptureReduction(text, false, 1e-4);
 }
 
 TEST(AccelLinearityJob, ShippedScenarioRunsAndRecoversTheInjectedTerms) {
@@ -244,6 +252,9 @@ TEST(AccelLinearityCentrifugeJob, ZeroRadiusIsAConfigErrorNamingTheKey) {
   EXPECT_THROW(ParseAccelCentrifugeScenario("[test]\nlevels_g = [1.0, 2.0]\n", "l.toml"),
                ConfigError);
   EXPECT_THROW(ParseAccelCentrifugeScenario("[centrifuge]\nradius_mm = 1.0\n", "k.toml"),
+               ConfigError);
+  // Beyond the capture range (the preset's ≈ 27 g) the loop would saturate: refused at the key.
+  EXPECT_THROW(ParseAccelCentrifugeScenario("[test]\nlevels_g = [1, 10, 20, 50]\n", "c.toml"),
                ConfigError);
 }
 

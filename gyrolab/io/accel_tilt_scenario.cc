@@ -40,6 +40,9 @@ AccelTiltScenario ParseAccelTiltScenario(std::string_view text, const std::strin
   s.seed = header.seed;
   ReadSite(top.Table("site"), s.site);
   ReadAccelerometer(top.Table("accelerometer"), s.accelerometer);
+  // The rung-3 loop (500 Hz) needs 10 µs RK4 steps; rung 1 has no dynamics. [simulation]
+  // step_us overrides either.
+  s.simulator.step_ns = s.accelerometer.rung == 3 ? 10'000 : 1'000'000;
 
   TomlTableReader head = top.Table("dividing_head");
   if (head.present()) {

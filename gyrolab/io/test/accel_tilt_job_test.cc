@@ -131,6 +131,21 @@ TEST(AccelTiltJob, ShippedAcceptanceScenarioJudgesEveryLimit) {
   EXPECT_NO_THROW(Find(out.figures, "continuous.V_cont_stability"));
 }
 
+TEST(AccelTiltJob, TheRung3LoopGivesTheFiguresOfRung1) {
+  // The captured loop settles to the static capture (instruments test: to 1e-12): the same
+  // noise-free tilt figures through the rung-3 loop at its 10 µs default step.
+  std::string rung3 = std::string(kNoiseFree);
+  rung3.insert(rung3.find("bias_ug"), "rung = 3\n");
+  rung3.replace(rung3.find("record_s = 5.0"), 14, "record_s = 1.0");
+  std::string rung1 = std::string(kNoiseFree);
+  rung1.replace(rung1.find("record_s = 5.0"), 14, "record_s = 1.0");
+  const AccelTiltJobResult r3 = RunAccelTiltJob(ParseAccelTiltScenario(rung3, "r3", false));
+  const AccelTiltJobResult r1 = RunAccelTiltJob(ParseAccelTiltScenario(rung1, "r1", false));
+  for (const char* name : {"tilt.B1_ug", "tilt.BD_ug", "tilt.gamma_arcsec", "hinge.beta_mrad"}) {
+    EXPECT_NEAR(Find(r3.figures, name).value, Find(r1.figures, name).value, 1e-3) << name;
+  }
+}
+
 TEST(AccelTiltJob, BadScenariosAreRefusedAtTheirKey) {
   const std::string limits_in_tilt =
       std::string(kNoiseFree) + "[limits]\n\"tilt.B1\" = { max_abs = 1 }\n";

@@ -9,6 +9,7 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/instruments/accel/captured_pendulous_accel.h"
+#include "gyrolab/io/accel_dividing_head.h"
 #include "gyrolab/io/acceptance_limits.h"
 #include "gyrolab/lab/dividing_head.h"
 #include "gyrolab/lab/rig.h"
@@ -20,32 +21,19 @@ namespace {
 namespace ra = gyrolab::reduction::accel;
 using instruments::PendulousAccelParameters;
 
-// The dividing head of the tilt job (accel_tilt_job.cc): axis horizontal east-west, at dial 0
-// IA points north. Case mounting R_tc in table axes (x = zero mark N, y = Up, z = the axis):
-//   tilt about HA: IA = x, PA = y (PA up at dial 0), HA = z:  f_c = g (sin α, cos α, 0);
-//   tilt about PA: IA = x, PA = −z, HA = y (HA up at dial 0): f_c = g (sin α, 0, cos α), the
-//   convention of `gyrolab reduce accel-linearity --tilt-axis pendulous`.
-lab::DividingHeadParameters Head(const AccelLinearityScenario& s, bool ideal) {
-  lab::DividingHeadParameters head = s.head;
-  head.site = s.site;
-  head.geometry.axis_n = Eigen::Vector3d(0, 1, 0);
-  head.geometry.zero_mark_n = Eigen::Vector3d(1, 0, 0);
-  head.geometry.case_ia_t = Eigen::Vector3d(1, 0, 0);
-  head.geometry.case_oa_t = s.tilt_about_pa ? Eigen::Vector3d(0, 0, -1) : Eigen::Vector3d(0, 1, 0);
-  if (ideal) head.dial_error_offset = head.dial_eccentricity = 0.0;
-  return head;
-}
-
 // The multi-point tilt on the accelerometer mounted on the head; `ideal`: no bias noise, no
 // dial errors (the truth run).
 records::TestRecord Simulate(const AccelLinearityScenario& s, std::uint64_t seed, bool ideal) {
   PendulousAccelParameters instrument = s.accelerometer.parameters;
   if (ideal) instrument.velocity_random_walk = instrument.markov_sigma = 0.0;
   const double meter_period_s = 1.0 / s.test.sample_rate_hz;
-  const lab::TestRig rig =
-      lab::Mount(instruments::BuildPendulousAccel(instrument, s.accelerometer.rung, "accel"),
-                 std::make_shared<lab::DividingHead>("head", Head(s, ideal)), s.site,
-                 {{"torquer_current", SecondsToNs(meter_period_s)}});
+  const lab::TestRig rig = lab::Mount(
+      instruments::BuildPendulousAccel(instrument, s.accelerometer.rung, "accel"),
+      std::make_shared<lab::DividingHead>(
+          "head",
+          AccelDividingHead(s.site, s.head,
+                            s.tilt_about_pa ? AccelHeadAxis::kPa : AccelHeadAxis::kHa, ideal)),
+      s.site, {{"torquer_current", SecondsToNs(meter_period_s)}});
   procedures::RunOptions run;
   run.simulator = s.simulator;
   run.seed = seed;

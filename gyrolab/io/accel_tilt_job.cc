@@ -9,6 +9,7 @@
 #include "gyrolab/core/random.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/instruments/accel/captured_pendulous_accel.h"
+#include "gyrolab/io/accel_dividing_head.h"
 #include "gyrolab/lab/dividing_head.h"
 #include "gyrolab/lab/rig.h"
 #include "gyrolab/procedures/run.h"
@@ -22,40 +23,18 @@ namespace {
 namespace red = gyrolab::reduction;
 using instruments::PendulousAccelParameters;
 
-// The dividing head's axis is horizontal east-west; at dial 0 IA points north. Columns of the
-// case mounting R_tc in table axes (x = zero mark N, y = Up, z = the axis, E), case axes
-// (IA, PA, HA = IA × PA):
-//   tilt about HA: IA = x, PA = y (PA up at dial 0), HA = z;
-//   tilt about PA: IA = x, PA = z, HA = −y (HA down at dial 0);
-//   about IA (hinge test): IA = z, PA = x, HA = y (HA up at dial 0).
-enum class HeadAxis { kHa, kPa, kIa };
-
-lab::DividingHeadParameters Head(const AccelTiltScenario& s, HeadAxis axis, bool ideal) {
-  lab::DividingHeadParameters head = s.head;
-  head.site = s.site;
-  head.geometry.axis_n = Eigen::Vector3d(0, 1, 0);
-  head.geometry.zero_mark_n = Eigen::Vector3d(1, 0, 0);
-  const Eigen::Vector3d x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
-  head.geometry.case_ia_t = axis == HeadAxis::kIa ? z : x;
-  head.geometry.case_oa_t = axis == HeadAxis::kHa ? y : axis == HeadAxis::kPa ? z : x;
-  if (ideal) {
-    head.dial_error_offset = head.dial_eccentricity = 0.0;
-  }
-  return head;
-}
-
 // One procedure on the accelerometer mounted on the head; `ideal`: no bias noise, no dial
 // errors (the truth run).
 records::TestRecord Simulate(const AccelTiltScenario& s, const PendulousAccelParameters& p,
-                             HeadAxis axis, const procedures::Procedure& procedure,
+                             AccelHeadAxis axis, const procedures::Procedure& procedure,
                              std::uint64_t seed, bool ideal) {
   const double meter_period_s = 1.0 / s.dial.sample_rate_hz;
   PendulousAccelParameters instrument = p;
   if (ideal) instrument.velocity_random_walk = instrument.markov_sigma = 0.0;
-  const lab::TestRig rig =
-      lab::Mount(instruments::BuildPendulousAccel(instrument, s.accelerometer.rung, "accel"),
-                 std::make_shared<lab::DividingHead>("head", Head(s, axis, ideal)), s.site,
-                 {{"torquer_current", SecondsToNs(meter_period_s)}});
+  const lab::TestRig rig = lab::Mount(
+      instruments::BuildPendulousAccel(instrument, s.accelerometer.rung, "accel"),
+      std::make_shared<lab::DividingHead>("head", AccelDividingHead(s.site, s.head, axis, ideal)),
+      s.site, {{"torquer_current", SecondsToNs(meter_period_s)}});
   procedures::RunOptions run;
   run.simulator = s.simulator;
   run.seed = seed;
@@ -97,7 +76,7 @@ struct FourPoint {
 
 FourPoint RunFourPoint(const AccelTiltScenario& s, const PendulousAccelParameters& p,
                        std::uint64_t seed) {
-  const HeadAxis axis = s.tilt_about_pa ? HeadAxis::kPa : HeadAxis::kHa;
+  const AccelHeadAxis axis = s.tilt_about_pa ? AccelHeadAxis::kPa : AccelHeadAxis::kHa;
   const procedures::Procedure procedure = procedures::FourPointTiltTest(s.dial);
   FourPoint r;
   r.record = Simulate(s, p, axis, procedure, seed, false);
@@ -138,10 +117,10 @@ AccelTiltJobResult RunAccelTiltJob(const AccelTiltScenario& s) {
     options.record = RecordOptions(s);
     options.scale_factor = tilt.measured.scale_factor;
     const red::HingeAxisResult hinge =
-        red::ReduceHingeAxis(Simulate(s, p, HeadAxis::kIa, procedure, seed, false), options);
+        red::ReduceHingeAxis(Simulate(s, p, AccelHeadAxis::kIa, procedure, seed, false), options);
     options.scale_factor = tilt.truth.scale_factor;
     const red::HingeAxisResult truth =
-        red::ReduceHingeAxis(Simulate(s, p, HeadAxis::kIa, procedure, seed, true), options);
+        red::ReduceHingeAxis(Simulate(s, p, AccelHeadAxis::kIa, procedure, seed, true), options);
     AppendPrefixed(result.figures, WithTruth(hinge.ToFigures(), truth.ToFigures()), "hinge");
     AppendPrefixedNotes(result.notes, hinge.quality_flags, "hinge");
   }
@@ -188,7 +167,7 @@ AccelTiltJobResult RunAccelTiltJob(const AccelTiltScenario& s) {
     options.stretches = s.continuous_stretches;
     options.step_rad = s.step_rad;
     const procedures::Procedure procedure = procedures::ContinuousZeroRun(options);
-    const HeadAxis axis = s.tilt_about_pa ? HeadAxis::kPa : HeadAxis::kHa;
+    const AccelHeadAxis axis = s.tilt_about_pa ? AccelHeadAxis::kPa : AccelHeadAxis::kHa;
     const std::uint64_t seed = next_seed();
     const red::ContinuousZeroStability c =
         red::ReduceContinuousZero(Simulate(s, p, axis, procedure, seed, false),

@@ -5,6 +5,7 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/io/accel_dividing_head.h"
 #include "gyrolab/io/scenario_sections.h"
 #include "gyrolab/io/toml_reader.h"
 
@@ -44,26 +45,7 @@ AccelTiltScenario ParseAccelTiltScenario(std::string_view text, const std::strin
   // step_us overrides either.
   s.simulator.step_ns = s.accelerometer.rung == 3 ? 10'000 : 1'000'000;
 
-  TomlTableReader head = top.Table("dividing_head");
-  if (head.present()) {
-    ReadSi(head, "dial_error_offset_arcsec", u::arcsec, s.head.dial_error_offset);
-    ReadSi(head, "dial_eccentricity_arcsec", u::arcsec, s.head.dial_eccentricity);
-    ReadSi(head, "dial_eccentricity_phase_deg", u::deg, s.head.dial_eccentricity_phase);
-    if (auto axis = head.String("tilt_axis")) {
-      if (*axis == "HA") {
-        s.tilt_about_pa = false;
-      } else if (*axis == "PA") {
-        s.tilt_about_pa = true;
-      } else {
-        head.Fail("tilt_axis", "must be \"HA\" or \"PA\" (the case axis along the head axis)");
-      }
-    }
-    if (std::fabs(s.head.dial_error_offset) > (1.0 * u::deg).si() ||
-        std::fabs(s.head.dial_eccentricity) > (1.0 * u::deg).si()) {
-      head.Fail("dial_error_offset_arcsec", "dial errors must be below 3600 arcsec");
-    }
-    head.Finish();
-  }
+  ReadAccelDividingHead(top.Table("dividing_head"), s.head, s.tilt_about_pa);
 
   TomlTableReader test = top.Table("test");
   if (test.present()) {

@@ -66,15 +66,6 @@ ra::HighGResult ReduceAccelCentrifugeRecord(const records::TestRecord& record,
                                          s.radius_sigma_m, {}, m.mean_current_A,
                                          std::isfinite(m.uncertainty_A) ? m.uncertainty_A : 0.0));
   }
-  // A noise-free record gives batch-means σ of exactly zero or of round-off size at random:
-  // below 1e-9 of the largest current a σ is round-off, and all points are taken as noise-free.
-  double largest = 0.0;
-  bool round_off = false;
-  for (const ra::HighGPoint& p : points) largest = std::max(largest, std::fabs(p.current_A));
-  for (const ra::HighGPoint& p : points) round_off |= !(p.uncertainty_A > 1e-9 * largest);
-  if (round_off) {
-    for (ra::HighGPoint& p : points) p.uncertainty_A = 0.0;
-  }
   ra::HighGResult r = ra::ReduceHighG(points);
   r.fit.quality_flags.insert(r.fit.quality_flags.end(), flags.begin(), flags.end());
   return r;

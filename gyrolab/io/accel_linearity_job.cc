@@ -51,23 +51,6 @@ AccelLinearityReduction Reduce(const AccelLinearityScenario& s, const records::T
                               s.tilt_about_pa);
 }
 
-// A noise-free record gives batch-means uncertainties of exactly zero or of round-off size
-// (1e-20 A) at random; the fits refuse a mixture, and weights from round-off would be noise.
-// Below 1e-9 of the largest current a σ is round-off: all points are then taken as noise-free
-// (unweighted fit).
-std::vector<ra::TiltPoint> NoiseFreeAsUnweighted(std::vector<ra::TiltPoint> points) {
-  double largest = 0.0;
-  for (const ra::TiltPoint& p : points) largest = std::max(largest, std::fabs(p.current_A));
-  bool round_off = false;
-  for (const ra::TiltPoint& p : points) {
-    round_off |= !(p.uncertainty_A > 1e-9 * largest);
-  }
-  if (round_off) {
-    for (ra::TiltPoint& p : points) p.uncertainty_A = 0.0;
-  }
-  return points;
-}
-
 }  // namespace
 
 Figures AccelLinearityReduction::ToFigures() const {
@@ -77,9 +60,8 @@ Figures AccelLinearityReduction::ToFigures() const {
   return figures;
 }
 
-AccelLinearityReduction ReduceAccelLinearity(const std::vector<ra::TiltPoint>& measured, double g,
+AccelLinearityReduction ReduceAccelLinearity(const std::vector<ra::TiltPoint>& points, double g,
                                              bool tilt_about_pa) {
-  const std::vector<ra::TiltPoint> points = NoiseFreeAsUnweighted(measured);
   AccelLinearityReduction r;
   r.linearity = ra::ReduceLinearity(points, g);
   // The eq 101 fit over the same positions (as `gyrolab reduce accel-linearity`): the terms a

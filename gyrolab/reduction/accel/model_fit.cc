@@ -122,14 +122,21 @@ LinearFit FitLinear(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
     throw ReductionError(
         fmt::format("{}: {} points cannot determine {} coefficients; {}", where, n, p, how_to_fix));
   }
+  // A σ at or below 1e-9 of the largest |y| is no uncertainty: the round-off that batch means
+  // of a noise-free record give (exactly 0 at some points, ~1e-20 A at others). A measured σ is
+  // never that small (1 µg of noise on 1 g is 1e-6).
+  const double round_off = 1e-9 * (n > 0 ? y.cwiseAbs().maxCoeff() : 0.0);
+  const auto has_sigma = [&](Eigen::Index k) {
+    return std::isfinite(sigma[k]) && sigma[k] > round_off;
+  };
   LinearFit fit;
   fit.unweighted = true;
   for (Eigen::Index k = 0; k < n; ++k)
-    if (std::isfinite(sigma[k]) && sigma[k] > 0) fit.unweighted = false;
+    if (has_sigma(k)) fit.unweighted = false;
   Eigen::VectorXd w = Eigen::VectorXd::Ones(n);
   if (!fit.unweighted) {
     for (Eigen::Index k = 0; k < n; ++k) {
-      if (!(std::isfinite(sigma[k]) && sigma[k] > 0)) {
+      if (!has_sigma(k)) {
         throw ReductionError(fmt::format(
             "{}: point {} has no uncertainty while others have one; give every point an "
             "uncertainty or none",

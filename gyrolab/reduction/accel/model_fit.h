@@ -59,8 +59,10 @@ struct LinearFit {
   int degrees_of_freedom = 0;
   bool unweighted = false;
 };
-// Throws ReductionError naming `names[j]` (and `where`) when column j does not raise the rank
-// of the columns before it, or when there are fewer rows than columns.
+// Weighted by 1/σ; unweighted (σ from the residuals) when no σ exceeds 1e-9 of the largest
+// |y| (a noise-free record's round-off). Throws ReductionError naming `names[j]` (and `where`)
+// when column j does not raise the rank of the columns before it, when there are fewer rows
+// than columns, or when some points have a σ and others none.
 LinearFit FitLinear(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                     const Eigen::VectorXd& sigma, const std::vector<std::string>& names,
                     const std::string& where, const std::string& how_to_fix);

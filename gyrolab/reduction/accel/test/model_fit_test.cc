@@ -89,6 +89,22 @@ TEST(AccelModelFit, FourCardinalPointsCannotSeparateK3FromK1) {
               ::testing::ThrowsMessage<ReductionError>(HasSubstr("K3 is not observable")));
 }
 
+TEST(AccelModelFit, RoundOffUncertaintiesMeanANoiseFreeUnweightedFit) {
+  // y = 1 + 2x exactly; σ of 0 at some points and of round-off size (1e-20 of y ~ 1) at
+  // others, as batch means of a noise-free record give: an unweighted, exact fit.
+  Eigen::MatrixXd X(4, 2);
+  X << 1, 0, 1, 1, 1, 2, 1, 3;
+  const Eigen::VectorXd y = X * Eigen::Vector2d(1.0, 2.0);
+  const Eigen::Vector4d round_off(0.0, 1e-20, 0.0, 3e-19);
+  const LinearFit fit = FitLinear(X, y, round_off, {"a", "b"}, "test", "");
+  EXPECT_TRUE(fit.unweighted);
+  EXPECT_NEAR(fit.parameters[0], 1.0, 1e-12);
+  EXPECT_NEAR(fit.parameters[1], 2.0, 1e-12);
+  // A real σ at some points and none at others is still refused.
+  EXPECT_THROW(FitLinear(X, y, Eigen::Vector4d(0.0, 1e-3, 1e-3, 1e-3), {"a", "b"}, "test", ""),
+               ReductionError);
+}
+
 TEST(AccelModelFit, ParsesTermNamesAndRejectsUnknownOnes) {
   EXPECT_EQ(ParseModelTerm("M1"), ModelTerm::kM1);
   EXPECT_THROW(ParseModelTerm("K4"), ParameterError);

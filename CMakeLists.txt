@@ -12,6 +12,8 @@ endif()
 
 option(GYROLAB_BUILD_TESTS "Build the test suite" ON)
 option(GYROLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(GYROLAB_UNITY_BUILD "Compile each module in batches of files (faster from a clean tree)" ON)
+set(GYROLAB_UNITY_BATCH 16 CACHE STRING "Files per unity batch")
 option(GYROLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(GYROLAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror)
@@ -47,7 +49,7 @@ include(cmake/GyrolabModule.cmake)
 
 configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/gyrolab/version.h @ONLY)
 
-# Modules, lowest layer first (see ../shared/design/architecture.md and docs/architecture.md).
+# Modules, lowest layer first (see ../shared/design/architecture.md and docs/reference/architecture.md).
 add_subdirectory(gyrolab/core)
 add_subdirectory(gyrolab/sim)
 add_subdirectory(gyrolab/earth)
@@ -58,6 +60,8 @@ add_subdirectory(gyrolab/records)
 add_subdirectory(gyrolab/procedures)
 add_subdirectory(gyrolab/reduction)
 add_subdirectory(gyrolab/io)
+add_subdirectory(gyrolab/scenario)
+add_subdirectory(gyrolab/jobs)
 add_subdirectory(apps)
 add_subdirectory(examples)
 if(GYROLAB_BUILD_TESTS)

@@ -18,5 +18,5 @@ add_executable(gyrolab gyrolab/main.cc gyrolab/command_run.cc gyrolab/command_re
   gyrolab/series_options.cc gyrolab/output.cc
 )
 target_compile_options(gyrolab PRIVATE ${GYROLAB_WARNINGS})
-target_link_libraries(gyrolab PRIVATE gyrolab::io CLI11::CLI11 fmt::fmt)
+target_link_libraries(gyrolab PRIVATE gyrolab::jobs CLI11::CLI11 fmt::fmt)
 set_target_properties(gyrolab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

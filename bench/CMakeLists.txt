@@ -17,4 +17,4 @@ add_executable(gyrolab_bench gyro_simulation_bench.cc six_position_job_bench.cc 
   accel_transient_bench.cc
 )
 target_compile_options(gyrolab_bench PRIVATE ${GYROLAB_WARNINGS})
-target_link_libraries(gyrolab_bench PRIVATE gyrolab::io benchmark::benchmark_main)
+target_link_libraries(gyrolab_bench PRIVATE gyrolab::jobs benchmark::benchmark_main)

@@ -8,7 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "gyrolab/io/accel_counting_job.h"
+#include "gyrolab/jobs/accel/accel_counting_job.h"
 
 namespace gyrolab {
 namespace {
@@ -17,11 +17,11 @@ const char* const kTypes[] = {"vibrating_string", "piga", "pulse_rebalanced"};
 
 void BM_AccelCountingTilt(benchmark::State& state) {
   const std::string type = kTypes[state.range(0)];
-  const io::AccelCountingScenario s = io::ParseAccelCountingScenario(
+  const jobs::AccelCountingScenario s = jobs::ParseAccelCountingScenario(
       "[scenario]\nprocedure = \"accel-counting\"\n[accelerometer]\ntype = \"" + type + "\"\n",
       "bench");
   for (auto _ : state) {
-    auto result = io::RunAccelCountingJob(s);
+    auto result = jobs::RunAccelCountingJob(s);
     benchmark::DoNotOptimize(result.figures);
   }
   state.SetLabel(type);

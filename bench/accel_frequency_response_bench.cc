@@ -4,18 +4,19 @@
 // steps), simulated and reduced.
 #include <benchmark/benchmark.h>
 
-#include "gyrolab/io/accel_frequency_response_job.h"
+#include "gyrolab/jobs/accel/accel_frequency_response_job.h"
 #include "gyrolab/reduction/accel/frequency_response.h"
 
 namespace gyrolab {
 namespace {
 
 void BM_AccelFrequencyResponse(benchmark::State& state) {
-  io::AccelShakerScenario s = io::DefaultAccelShakerScenario(io::kAccelFrequencyResponseProcedure);
+  jobs::AccelShakerScenario s =
+      jobs::DefaultAccelShakerScenario(jobs::kAccelFrequencyResponseProcedure);
   s.frequencies_hz = {20, 50, 100, 200, 300, 400, 450, 500, 600, 700, 800, 1000, 1500, 2000};
   s.test.dwells = procedures::FrequencyResponseDwells(s.frequencies_hz, s.amplitude);
   for (auto _ : state) {
-    const records::TestRecord record = io::SimulateAccelShakerTest(s);
+    const records::TestRecord record = jobs::SimulateAccelShakerTest(s);
     auto r = reduction::accel::ReduceAccelFrequencyResponse(record);
     benchmark::DoNotOptimize(r.natural_frequency.value);
   }

@@ -3,16 +3,16 @@
 // simulated time, 26 k steps), recorded at 20 kHz, and the reduction of that record.
 #include <benchmark/benchmark.h>
 
-#include "gyrolab/io/accel_transient_job.h"
+#include "gyrolab/jobs/accel/accel_transient_job.h"
 
 namespace gyrolab {
 namespace {
 
 void BM_AccelTransientSimulate(benchmark::State& state) {
-  const io::AccelTransientScenario s = io::DefaultAccelTransientScenario();
+  const jobs::AccelTransientScenario s = jobs::DefaultAccelTransientScenario();
   std::size_t samples = 0;
   for (auto _ : state) {
-    const records::TestRecord r = io::SimulateAccelTransient(s, false);
+    const records::TestRecord r = jobs::SimulateAccelTransient(s, false);
     samples = r.time_s.size();
     benchmark::DoNotOptimize(r.time_s.data());
   }
@@ -21,9 +21,9 @@ void BM_AccelTransientSimulate(benchmark::State& state) {
 BENCHMARK(BM_AccelTransientSimulate)->Unit(benchmark::kMillisecond);
 
 void BM_AccelTransientReduce(benchmark::State& state) {
-  const io::AccelTransientScenario s = io::DefaultAccelTransientScenario();
-  const records::TestRecord r = io::SimulateAccelTransient(s, false);
-  const auto options = io::TransientOptions(s);
+  const jobs::AccelTransientScenario s = jobs::DefaultAccelTransientScenario();
+  const records::TestRecord r = jobs::SimulateAccelTransient(s, false);
+  const auto options = jobs::TransientOptions(s);
   for (auto _ : state) {
     const auto red = reduction::accel::ReduceTransientResponse(r, options);
     benchmark::DoNotOptimize(red.response_time.value);

@@ -17,9 +17,9 @@
 #include <memory>
 #include <vector>
 
-#include "gyrolab/reduction/allan/deviations.h"
-#include "gyrolab/reduction/allan/kernels.h"
-#include "gyrolab/reduction/allan/tau_grid.h"
+#include "gyrolab/reduction/series/allan/deviations.h"
+#include "gyrolab/reduction/series/allan/kernels.h"
+#include "gyrolab/reduction/series/allan/tau_grid.h"
 
 namespace gyrolab::reduction::allan {
 namespace {

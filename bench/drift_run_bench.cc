@@ -3,13 +3,13 @@
 // the same run with its reduction (one-minute readings, handbook statistics, Allan noise fit).
 #include <benchmark/benchmark.h>
 
-#include "gyrolab/io/drift_run_job.h"
+#include "gyrolab/jobs/gyro/drift_run_job.h"
 
 namespace gyrolab {
 namespace {
 
-io::DriftRunScenario OneEightHourRun() {
-  io::DriftRunScenario s = io::DefaultDriftRunScenario();
+jobs::DriftRunScenario OneEightHourRun() {
+  jobs::DriftRunScenario s = jobs::DefaultDriftRunScenario();
   s.runs = 1;
   s.run_s = 8 * 3600.0;
   s.sample_rate_hz = 100.0;
@@ -17,11 +17,11 @@ io::DriftRunScenario OneEightHourRun() {
 }
 
 void BM_DriftRunSimulate8h100Hz(benchmark::State& state) {
-  const io::DriftRunScenario s = OneEightHourRun();
+  const jobs::DriftRunScenario s = OneEightHourRun();
   std::vector<double> bias;
   std::size_t samples = 0;
   for (auto _ : state) {
-    const records::TestRecord r = io::SimulateDriftRuns(s, bias);
+    const records::TestRecord r = jobs::SimulateDriftRuns(s, bias);
     samples += r.time_s.size();
     benchmark::DoNotOptimize(r.readouts.front().values.data());
   }
@@ -30,9 +30,9 @@ void BM_DriftRunSimulate8h100Hz(benchmark::State& state) {
 BENCHMARK(BM_DriftRunSimulate8h100Hz)->Unit(benchmark::kMillisecond);
 
 void BM_DriftRunSimulateAndReduce8h100Hz(benchmark::State& state) {
-  const io::DriftRunScenario s = OneEightHourRun();
+  const jobs::DriftRunScenario s = OneEightHourRun();
   for (auto _ : state) {
-    const io::DriftRunJobResult r = io::RunDriftRunJob(s);
+    const jobs::DriftRunJobResult r = jobs::RunDriftRunJob(s);
     benchmark::DoNotOptimize(r.figures.data());
   }
 }

@@ -1,5 +1,5 @@
 // File → drift statistics and Welch PSD (`gyrolab drift`, `gyrolab psd`), streamed
-// (io/rate_stream.h: a pass per statistic over the file, bounded memory) and in memory
+// (jobs/series/rate_stream.h: a pass per statistic over the file, bounded memory) and in memory
 // (LoadAnalysisInput + DescribeDrift/DescribeWindows/Autocorrelation, WelchPsd). Drift: the
 // whole record, 20 batch means, 1 h and 8 h windows, autocorrelation to 1e5 lags (the CLI's
 // work); PSD: Hann, 4096-sample segments, 50 % overlap. Counters:
@@ -22,10 +22,10 @@
 #include <vector>
 
 #include "gyrolab/core/memory.h"
-#include "gyrolab/io/rate_stream.h"
-#include "gyrolab/reduction/drift/autocorrelation.h"
-#include "gyrolab/reduction/drift/drift_statistics.h"
-#include "gyrolab/reduction/drift/psd.h"
+#include "gyrolab/jobs/series/rate_stream.h"
+#include "gyrolab/reduction/series/drift/autocorrelation.h"
+#include "gyrolab/reduction/series/drift/drift_statistics.h"
+#include "gyrolab/reduction/series/drift/psd.h"
 
 namespace gyrolab::io {
 namespace {
@@ -105,10 +105,10 @@ std::size_t MaxLag(std::size_t n) { return std::min<std::size_t>(n / 4, 100'000)
 
 void Drift(const std::string& path, std::size_t n, bool streamed) {
   if (streamed) {
-    const RateStream in(path, Read(), Analysis());
+    const jobs::RateStream in(path, Read(), Analysis());
     std::vector<std::size_t> lengths;
     for (double w : WindowsS(n)) lengths.push_back(d::WindowSamples(w, in.tau0_s()));
-    const StreamedDrift s = DescribeDriftStream(in, 0.0, lengths, MaxLag(n));
+    const jobs::StreamedDrift s = jobs::DescribeDriftStream(in, 0.0, lengths, MaxLag(n));
     benchmark::DoNotOptimize(s.psi.data());
   } else {
     const AnalysisInput in = LoadAnalysisInput(path, Read(), Analysis());
@@ -123,7 +123,7 @@ void Drift(const std::string& path, std::size_t n, bool streamed) {
 
 void Psd(const std::string& path, bool streamed) {
   if (streamed) {
-    const RateStream in(path, Read(), Analysis());
+    const jobs::RateStream in(path, Read(), Analysis());
     d::WelchStream welch(in.size(), 1.0 / in.tau0_s());
     in.ForEach([&](std::span<double> r) { welch.Add(r); });
     benchmark::DoNotOptimize(welch.Finish().density.data());

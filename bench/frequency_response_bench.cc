@@ -2,15 +2,15 @@
 // ≈ 19 s of table motion at 50 µs RK4 steps, logged at 2 kHz) and the reduction alone.
 #include <benchmark/benchmark.h>
 
-#include "gyrolab/io/dynamic_test_job.h"
+#include "gyrolab/jobs/gyro/dynamic_test_job.h"
 
 namespace gyrolab {
 namespace {
 
 void BM_FrequencyResponseJob(benchmark::State& state) {
-  const auto scenario = io::DefaultDynamicTestScenario("frequency-response");
+  const auto scenario = jobs::DefaultDynamicTestScenario("frequency-response");
   for (auto _ : state) {
-    auto result = io::RunFrequencyResponseJob(scenario);
+    auto result = jobs::RunFrequencyResponseJob(scenario);
     benchmark::DoNotOptimize(result.figures.data());
   }
 }
@@ -18,7 +18,7 @@ BENCHMARK(BM_FrequencyResponseJob)->Unit(benchmark::kMillisecond)->Iterations(3)
 
 void BM_FrequencyResponseReduction(benchmark::State& state) {
   const auto record =
-      io::RunFrequencyResponseJob(io::DefaultDynamicTestScenario("frequency-response")).record;
+      jobs::RunFrequencyResponseJob(jobs::DefaultDynamicTestScenario("frequency-response")).record;
   for (auto _ : state) {
     auto result = reduction::ReduceFrequencyResponse(record);
     benchmark::DoNotOptimize(result.points.data());

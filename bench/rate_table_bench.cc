@@ -4,16 +4,16 @@
 // seconds of the test per second of wall time), samples_per_s (reduction throughput).
 #include <benchmark/benchmark.h>
 
-#include "gyrolab/io/rate_table_job.h"
+#include "gyrolab/jobs/gyro/rate_table_job.h"
 
 namespace gyrolab {
 namespace {
 
 void BM_RateTableJob(benchmark::State& state) {
-  const auto scenario = io::DefaultRateTableScenario();
+  const auto scenario = jobs::DefaultRateTableScenario();
   std::size_t samples = 0;
   for (auto _ : state) {
-    auto result = io::RunRateTableJob(scenario);
+    auto result = jobs::RunRateTableJob(scenario);
     samples = result.record.time_s.size();
     benchmark::DoNotOptimize(result.figures.data());
   }
@@ -24,7 +24,7 @@ void BM_RateTableJob(benchmark::State& state) {
 BENCHMARK(BM_RateTableJob)->Unit(benchmark::kSecond)->Iterations(2);
 
 void BM_RateTableReduction(benchmark::State& state) {
-  const auto result = io::RunRateTableJob(io::DefaultRateTableScenario());
+  const auto result = jobs::RunRateTableJob(jobs::DefaultRateTableScenario());
   for (auto _ : state) {
     auto r = reduction::ReduceRateTableTest(result.record);
     benchmark::DoNotOptimize(r.K.value);

@@ -3,25 +3,25 @@
 // ladder (11 levels), each simulated and reduced.
 #include <benchmark/benchmark.h>
 
-#include "gyrolab/io/servo_test_job.h"
-#include "gyrolab/io/torquer_linearity_job.h"
+#include "gyrolab/jobs/gyro/servo_test_job.h"
+#include "gyrolab/jobs/gyro/torquer_linearity_job.h"
 
 namespace gyrolab {
 namespace {
 
 void BM_ServoTestJob(benchmark::State& state) {
-  const auto scenario = io::DefaultServoTestScenario();
+  const auto scenario = jobs::DefaultServoTestScenario();
   for (auto _ : state) {
-    auto result = io::RunServoTestJob(scenario);
+    auto result = jobs::RunServoTestJob(scenario);
     benchmark::DoNotOptimize(result.figures.data());
   }
 }
 BENCHMARK(BM_ServoTestJob)->Unit(benchmark::kSecond)->Iterations(2);
 
 void BM_TorquerLinearityJob(benchmark::State& state) {
-  const auto scenario = io::DefaultTorquerLinearityScenario();
+  const auto scenario = jobs::DefaultTorquerLinearityScenario();
   for (auto _ : state) {
-    auto result = io::RunTorquerLinearityJob(scenario);
+    auto result = jobs::RunTorquerLinearityJob(scenario);
     benchmark::DoNotOptimize(result.figures.data());
   }
 }

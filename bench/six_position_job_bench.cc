@@ -3,25 +3,25 @@
 // six-position rate test alone (6 × 302 s at 100 µs RK4 steps, reduced).
 #include <benchmark/benchmark.h>
 
-#include "gyrolab/io/acceptance_job.h"
-#include "gyrolab/io/six_position_job.h"
+#include "gyrolab/jobs/acceptance/acceptance_job.h"
+#include "gyrolab/jobs/gyro/six_position_job.h"
 
 namespace gyrolab {
 namespace {
 
 void BM_MainJobSixPositionRateTest(benchmark::State& state) {
-  const auto scenario = io::DefaultSixPositionScenario();
+  const auto scenario = jobs::DefaultSixPositionScenario();
   for (auto _ : state) {
-    auto result = io::RunSixPositionJob(scenario);
+    auto result = jobs::RunSixPositionJob(scenario);
     benchmark::DoNotOptimize(result.figures.data());
   }
 }
 BENCHMARK(BM_MainJobSixPositionRateTest)->Unit(benchmark::kSecond)->Iterations(3);
 
 void BM_MainJobAcceptance(benchmark::State& state) {
-  const auto scenario = io::DefaultAcceptanceScenario();
+  const auto scenario = jobs::DefaultAcceptanceScenario();
   for (auto _ : state) {
-    auto result = io::RunAcceptance(scenario);
+    auto result = jobs::RunAcceptance(scenario);
     benchmark::DoNotOptimize(result.figures.data());
   }
 }

@@ -3,16 +3,16 @@
 // 100 Hz — the limit is 5 s — and the sled-test reduction of that record.
 #include <benchmark/benchmark.h>
 
-#include "gyrolab/io/accel_sled_job.h"
+#include "gyrolab/jobs/accel/accel_sled_job.h"
 
 namespace gyrolab {
 namespace {
 
 void BM_SledRunSimulate10min(benchmark::State& state) {
-  const io::AccelSledScenario s = io::DefaultAccelSledScenario();
+  const jobs::AccelSledScenario s = jobs::DefaultAccelSledScenario();
   long steps = 0;
   for (auto _ : state) {
-    const reduction::SledRecord r = io::SimulateSledRun(s, &steps);
+    const reduction::SledRecord r = jobs::SimulateSledRun(s, &steps);
     benchmark::DoNotOptimize(r.telemetry_velocity.data());
   }
   state.counters["rk4_steps"] = static_cast<double>(steps);
@@ -20,8 +20,8 @@ void BM_SledRunSimulate10min(benchmark::State& state) {
 BENCHMARK(BM_SledRunSimulate10min)->Unit(benchmark::kMillisecond);
 
 void BM_SledReduction10min(benchmark::State& state) {
-  const io::AccelSledScenario s = io::DefaultAccelSledScenario();
-  const reduction::SledRecord r = io::SimulateSledRun(s);
+  const jobs::AccelSledScenario s = jobs::DefaultAccelSledScenario();
+  const reduction::SledRecord r = jobs::SimulateSledRun(s);
   reduction::SledReductionOptions o;
   o.timing_error_s = s.vms.timing_error_s;
   for (auto _ : state) {

@@ -28,8 +28,8 @@
 #include "gyrolab/core/memory.h"
 #include "gyrolab/io/hdf5_series.h"
 #include "gyrolab/io/streamed_input.h"
-#include "gyrolab/reduction/allan/deviations.h"
-#include "gyrolab/reduction/allan/tau_grid.h"
+#include "gyrolab/reduction/series/allan/deviations.h"
+#include "gyrolab/reduction/series/allan/tau_grid.h"
 
 namespace gyrolab::io {
 namespace {

@@ -3,15 +3,15 @@
 // reduced. Issue 4 asks for under 10 s.
 #include <benchmark/benchmark.h>
 
-#include "gyrolab/io/tumble_job.h"
+#include "gyrolab/jobs/gyro/tumble_job.h"
 
 namespace gyrolab {
 namespace {
 
 void BM_TumbleTestRung3BothAxes(benchmark::State& state) {
-  const auto scenario = io::DefaultTumbleScenario();
+  const auto scenario = jobs::DefaultTumbleScenario();
   for (auto _ : state) {
-    auto runs = io::RunTumbleJob(scenario);
+    auto runs = jobs::RunTumbleJob(scenario);
     benchmark::DoNotOptimize(runs.data());
   }
 }

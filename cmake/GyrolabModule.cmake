@@ -1,9 +1,10 @@
-# gyrolab_module(NAME <name> DEPS <gyrolab modules> EXTERNAL <targets> SYSTEM_INCLUDES <dirs>)
+# gyrolab_module(NAME <name> DEPS <gyrolab modules> EXTERNAL <targets> SYSTEM_INCLUDES <dirs>
+#                TEST_DEPS <gyrolab modules the unit tests use besides the module>)
 # One static library per folder gyrolab/<name>: every .cc file directly in the folder and in
-# its sub-folders except test/ directories. Unit tests in test/*_test.cc become one GoogleTest
+# its sub-folders except test/ directories. Unit tests in any test/*_test.cc below it become one GoogleTest
 # program gyrolab_<name>_test registered with ctest.
 function(gyrolab_module)
-  cmake_parse_arguments(M "" "NAME" "DEPS;EXTERNAL;SYSTEM_INCLUDES" ${ARGN})
+  cmake_parse_arguments(M "" "NAME" "DEPS;EXTERNAL;SYSTEM_INCLUDES;TEST_DEPS" ${ARGN})
   set(dir ${CMAKE_CURRENT_SOURCE_DIR})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cc)
   list(FILTER sources EXCLUDE REGEX "/test/")
@@ -19,6 +20,10 @@ function(gyrolab_module)
   target_include_directories(${target} ${scope} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
   if(sources)
     target_compile_options(${target} PRIVATE ${GYROLAB_WARNINGS})
+    # One translation unit per batch of a module's files (GYROLAB_UNITY_BUILD): the heavy
+    # headers (Eigen, fmt, toml++, nlohmann/json) are parsed once per batch, not once per file.
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ${GYROLAB_UNITY_BUILD}
+                                               UNITY_BUILD_BATCH_SIZE ${GYROLAB_UNITY_BATCH})
   endif()
   foreach(dep IN LISTS M_DEPS)
     target_link_libraries(${target} ${scope} gyrolab::${dep})
@@ -29,11 +34,15 @@ function(gyrolab_module)
   endif()
 
   if(GYROLAB_BUILD_TESTS)
-    file(GLOB_RECURSE tests CONFIGURE_DEPENDS ${dir}/test/*_test.cc ${dir}/*/test/*_test.cc)
+    file(GLOB_RECURSE tests CONFIGURE_DEPENDS ${dir}/*_test.cc)
+    list(FILTER tests INCLUDE REGEX "/test/[^/]*_test\\.cc$")
     if(tests)
       add_executable(${target}_test ${tests})
       target_compile_options(${target}_test PRIVATE ${GYROLAB_WARNINGS})
       target_link_libraries(${target}_test PRIVATE ${target} GTest::gtest_main GTest::gmock)
+      foreach(dep IN LISTS M_TEST_DEPS)
+        target_link_libraries(${target}_test PRIVATE gyrolab::${dep})
+      endforeach()
       target_compile_definitions(${target}_test PRIVATE
         GYROLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
       gtest_discover_tests(${target}_test DISCOVERY_TIMEOUT 60

@@ -8,11 +8,11 @@
 #include "gyrolab/core/units.h"
 #include "gyrolab/instruments/gyro/captured_gyro.h"
 #include "gyrolab/io/json_output.h"
-#include "gyrolab/io/six_position_job.h"
+#include "gyrolab/jobs/gyro/six_position_job.h"
 #include "gyrolab/lab/rig.h"
 #include "gyrolab/procedures/catalog/six_position_rate.h"
 #include "gyrolab/procedures/run.h"
-#include "gyrolab/reduction/six_position_rate.h"
+#include "gyrolab/reduction/gyro/six_position_rate.h"
 
 int main() {
   namespace u = gyrolab::units;
@@ -42,7 +42,7 @@ int main() {
   // Reduce exactly as a lab file would be reduced.
   const reduction::SixPositionRateResult result = reduction::ReduceSixPositionRateTest(record);
   Figures figures = result.ToFigures();
-  io::AttachSixPositionTruth(gyro, stand.site, figures);
+  jobs::AttachSixPositionTruth(gyro, stand.site, figures);
   std::cout << io::FiguresTable(figures);
 
   // Exit non-zero if the reduction misses the injected SA unbalance by more than 4σ.

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fails when a gyrolab module includes a header from a module it may not use.
 
-The allowed table is the one in ../shared/design/architecture.md (docs/architecture.md keeps
+The allowed table is the one in ../shared/design/architecture.md (docs/reference/architecture.md keeps
 the project's copy). Exit code 1 and one line per violation: file, line, include, rule.
 """
 import pathlib
@@ -21,8 +21,16 @@ ALLOWED = {
     "nav": {"core", "earth"},
     "platform": {"core", "sim", "blocks", "earth", "instruments", "nav"},
     "celestial": {"core", "earth"},
-    "io": None,  # anything
+    "trajectory": {"core", "sim", "blocks", "earth"},
+    "io": {"core", "earth", "records"},
+    # The TOML schema: the reader, the shared sections, and the parameter types it fills.
+    "scenario": {"core", "earth", "sim", "io", "instruments", "lab", "trajectory", "platform"},
+    "jobs": {"core", "sim", "blocks", "earth", "instruments", "lab", "trajectory", "records",
+             "procedures", "reduction", "io", "scenario", "platform", "nav", "celestial"},
+    "report": {"core", "records", "reduction", "io"},
 }
+# Unit tests (test/ folders) may also use these modules, to build their inputs.
+TEST_ALLOWED = {"io": {"reduction"}}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]gyrolab/([a-z_]+)/')
 
 
@@ -37,13 +45,17 @@ def main() -> int:
         if module not in ALLOWED:
             violations.append(f"{path}: module '{module}' is not in the layering table")
             continue
-        allowed = ALLOWED[module]
+        allowed = set(ALLOWED[module])
+        if "test" in rel.parts:
+            allowed |= TEST_ALLOWED.get(module, set())
+        if path.name.endswith("_test.cc") and "test" not in rel.parts:
+            violations.append(f"{path}: a library file named like a test (tests live in test/)")
         for number, line in enumerate(path.read_text().splitlines(), start=1):
             match = INCLUDE.match(line)
             if not match:
                 continue
             target = match.group(1)
-            if target == module or allowed is None or target in allowed:
+            if target == module or target in allowed:
                 continue
             violations.append(
                 f"{path}:{number}: '{module}' may not include '{target}' "

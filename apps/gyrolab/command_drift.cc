@@ -23,10 +23,10 @@
 #include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_rate.h"
 #include "gyrolab/io/json_output.h"
-#include "gyrolab/io/rate_stream.h"
-#include "gyrolab/reduction/drift/autocorrelation.h"
-#include "gyrolab/reduction/drift/drift_signature.h"
-#include "gyrolab/reduction/drift/drift_statistics.h"
+#include "gyrolab/jobs/series/rate_stream.h"
+#include "gyrolab/reduction/series/drift/autocorrelation.h"
+#include "gyrolab/reduction/series/drift/drift_signature.h"
+#include "gyrolab/reduction/series/drift/drift_statistics.h"
 #include "output.h"
 #include "series_options.h"
 
@@ -213,8 +213,8 @@ RunStatistics InMemoryRun(const DriftCli& o, const io::AnalysisInput& in, const 
   return r;
 }
 
-// The same in bounded memory: three passes over the file (io/rate_stream.h).
-RunStatistics StreamedRun(const DriftCli& o, const io::RateStream& in, double earth_rate,
+// The same in bounded memory: three passes over the file (jobs/series/rate_stream.h).
+RunStatistics StreamedRun(const DriftCli& o, const jobs::RateStream& in, double earth_rate,
                           const std::string& path, std::vector<std::string>& notes) {
   RunStatistics r;
   r.samples = in.size();
@@ -222,7 +222,7 @@ RunStatistics StreamedRun(const DriftCli& o, const io::RateStream& in, double ea
   const auto names = RunWindows(o, duration_s, r.samples, path, notes);
   std::vector<std::size_t> lengths;
   for (const auto& [name, window] : names) lengths.push_back(d::WindowSamples(window, in.tau0_s()));
-  io::StreamedDrift streamed = io::DescribeDriftStream(
+  jobs::StreamedDrift streamed = jobs::DescribeDriftStream(
       in, earth_rate, lengths, MaxLag(o, r.samples, in.tau0_s(), path, notes),
       IntervalRanges(o, in.tau0_s(), r.samples, path));
   r.intervals = std::move(streamed.intervals);
@@ -252,13 +252,13 @@ int RunDrift(const DriftCli& o) {
                        "streamed; drop --stream or raise --memory-limit");
     }
     std::optional<io::AnalysisInput> loaded;
-    std::optional<io::RateStream> stream;
+    std::optional<jobs::RateStream> stream;
     RunStatistics r;
     units::NamedUnit output_unit, integrated_unit;
     double tau0_s = 0.0;
     bool gyro = false;
     if (streamed) {
-      const io::RateStream& in = stream.emplace(
+      const jobs::RateStream& in = stream.emplace(
           path, ReadOptionsOf(o.series), AnalysisOptionsOf(o.series), StreamOptionsOf(o.stream));
       notes.insert(notes.end(), in.notes().begin(), in.notes().end());
       const double we = EarthRateAlongIa(o, in.is_gyro(), notes);

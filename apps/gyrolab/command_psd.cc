@@ -16,8 +16,8 @@
 #include "commands.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/io/json_output.h"
-#include "gyrolab/io/rate_stream.h"
-#include "gyrolab/reduction/drift/psd.h"
+#include "gyrolab/jobs/series/rate_stream.h"
+#include "gyrolab/reduction/series/drift/psd.h"
 #include "output.h"
 #include "series_options.h"
 
@@ -62,8 +62,8 @@ Action AddPsdCommand(CLI::App& app) {
     const bool progress = isatty(STDERR_FILENO) != 0;  // nothing when piped
     if (progress) std::cerr << "gyrolab psd: " << path << " …\r" << std::flush;
     if (ShouldStream(o->stream, o->series, path, kPsdInMemoryBytesPerSample)) {
-      const io::RateStream in(path, ReadOptionsOf(o->series), AnalysisOptionsOf(o->series),
-                              StreamOptionsOf(o->stream));
+      const jobs::RateStream in(path, ReadOptionsOf(o->series), AnalysisOptionsOf(o->series),
+                                StreamOptionsOf(o->stream));
       reduction::drift::WelchStream welch(in.size(), 1.0 / in.tau0_s(), options);
       in.ForEach([&](std::span<double> rate) { welch.Add(rate); });
       spectrum = welch.Finish();

@@ -9,8 +9,8 @@
 #include "gyrolab/core/units.h"
 #include "gyrolab/io/json_output.h"
 #include "gyrolab/records/csv.h"
-#include "gyrolab/reduction/multi_position_rate.h"
-#include "gyrolab/reduction/six_position_rate.h"
+#include "gyrolab/reduction/gyro/multi_position_rate.h"
+#include "gyrolab/reduction/gyro/six_position_rate.h"
 #include "output.h"
 
 namespace gyrolab::cli {
@@ -25,7 +25,8 @@ struct ReduceOptions {
 };
 
 void AddCommon(CLI::App* cmd, ReduceOptions& o) {
-  cmd->add_option("--input", o.input, "record CSV: position, current_mA (docs/record-csv.md)")
+  cmd->add_option("--input", o.input,
+                  "record CSV: position, current_mA (docs/reference/record-csv.md)")
       ->required();
   cmd->add_option("--latitude", o.latitude_deg, "site latitude, degrees north")->required();
   cmd->add_option("--gravity", o.gravity_mps2, "local gravity, m/s² (default WGS84 normal)");

@@ -1,9 +1,10 @@
 // gyrolab reduce accel-counts --input FILE --kind vsa|piga|pulse [--tilt-axis HA|PA]
 //   [--encoder-counts-per-rev N] [--pulse-weight-cm-per-s W] [--latitude DEG] [--gravity MPS2]
 //   [--batches N] [--count-channel NAME] [--json] [--out DIR]
-// Multi-point tilt of a counting accelerometer (docs/accelerometer-counting-tests.md): the count
-// over each dwell → count rate → scale factor, bias, K2, K3, linearity with σ; for the PIGA the
-// device constant m l/H (the earth rate about IA added back from --latitude or the record's).
+// Multi-point tilt of a counting accelerometer
+// (docs/accelerometer/accelerometer-counting-tests.md): the count over each dwell → count rate →
+// scale factor, bias, K2, K3, linearity with σ; for the PIGA the device constant m l/H (the earth
+// rate about IA added back from --latitude or the record's).
 #include <cmath>
 #include <memory>
 #include <string>

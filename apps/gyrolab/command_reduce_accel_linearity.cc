@@ -7,8 +7,8 @@
 //   [--current-limit-mA MA] [--latitude DEG] [--gravity MPS2] [--batches N] [--json] [--out DIR]
 // gyrolab reduce accel-threshold --input FILE --scale-factor MA_PER_G [--base-tilt-deg DEG]
 //   [--fraction F] [--current-limit-mA MA] [--latitude DEG] [--gravity MPS2] [--batches N]
-//   [--json] [--out DIR]                    (docs/accelerometer-threshold.md)
-// docs/accelerometer-linearity.md.
+//   [--json] [--out DIR]                    (docs/accelerometer/accelerometer-threshold.md)
+// docs/accelerometer/accelerometer-linearity.md.
 #include <cmath>
 #include <memory>
 #include <string>
@@ -25,7 +25,7 @@
 #include "gyrolab/reduction/accel/model_fit.h"
 #include "gyrolab/reduction/accel/threshold.h"
 #include "gyrolab/reduction/accel/tilt_model_fit.h"
-#include "gyrolab/reduction/six_position_rate.h"
+#include "gyrolab/reduction/gyro/six_position_rate.h"
 #include "output.h"
 
 namespace gyrolab::cli {
@@ -255,7 +255,7 @@ Action AddReduceAccelLinearityCommands(CLI::App& reduce) {
   lin_cmd
       ->add_option("--input", lin->input,
                    "record CSV: position, current_mA, readout_head_angle_deg "
-                   "(docs/accelerometer-linearity.md)")
+                   "(docs/accelerometer/accelerometer-linearity.md)")
       ->required();
   lin_cmd->add_option("--tilt-axis", lin->tilt_axis, "dividing-head axis along the case's HA or PA")
       ->check(CLI::IsMember({"hinge", "pendulous"}))

@@ -2,7 +2,7 @@
 //                                         [--scale-factor MA_PER_G] [--current-limit-mA MA]
 // gyrolab reduce accel-capture-limits --input FILE --current-limit-mA MA [--stop-angle-deg DEG]
 //                                     [--angle-channel C] [--input-channel C] [--output-channel C]
-// Accelerometer shaker tests from a record CSV (docs/accelerometer-dynamic-tests.md).
+// Accelerometer shaker tests from a record CSV (docs/accelerometer/accelerometer-dynamic-tests.md).
 #include <memory>
 
 #include "commands.h"
@@ -29,9 +29,10 @@ struct AccelShakerCli {
 };
 
 void AddCommon(CLI::App* cmd, AccelShakerCli& o) {
-  cmd->add_option("--input", o.input,
-                  "record CSV: time_s, position, ia, oa, current_mA, "
-                  "readout_table_acceleration_ia_mps2 (docs/accelerometer-dynamic-tests.md)")
+  cmd->add_option(
+         "--input", o.input,
+         "record CSV: time_s, position, ia, oa, current_mA, "
+         "readout_table_acceleration_ia_mps2 (docs/accelerometer/accelerometer-dynamic-tests.md)")
       ->required();
   cmd->add_option("--input-channel", o.input_channel, "shaker reference accelerometer (m/s²)")
       ->default_val(o.input_channel);

@@ -2,16 +2,16 @@
 //                           [--timing-error-us 0] [--survey-error-mm 0]
 //                           [--boost-g 3] [--range-nmi 5000] [--velocity-quantum-cm-per-s 0]
 //                           [--json] [--out DIR]
-// Sled test (docs/accelerometer-sled-test.md): telemetered velocity against the VMS station
-// passes → K0, dK1, K2, K3 with covariance and the ballistic-missile miss distance.
+// Sled test (docs/accelerometer/accelerometer-sled-test.md): telemetered velocity against the VMS
+// station passes → K0, dK1, K2, K3 with covariance and the ballistic-missile miss distance.
 #include <memory>
 
 #include "commands.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
-#include "gyrolab/io/accel_sled_record.h"
 #include "gyrolab/io/json_output.h"
 #include "gyrolab/reduction/accel/sled.h"
+#include "gyrolab/reduction/accel/sled_record.h"
 #include "output.h"
 
 namespace gyrolab::cli {
@@ -39,7 +39,7 @@ int RunAccelSledReduction(const AccelSledCli& o) {
   } catch (const ParameterError& e) {
     throw InputError(std::string("reduce accel-sled options: ") + e.what());
   }
-  const reduction::SledRecord record = io::LoadSledRecordCsv(o.input);
+  const reduction::SledRecord record = reduction::LoadSledRecordCsv(o.input);
   reduction::SledReduction r;
   try {
     r = reduction::ReduceSledTest(record, options);

@@ -2,7 +2,7 @@
 //                           [--json] [--out DIR]
 // gyrolab reduce accel-hinge-axis --input FILE --scale-factor MA_PER_G [--scale-factor-sigma
 //                           MA_PER_G] [...same options]
-// Record format: docs/accelerometer-tilt-test.md (current_mA = force-coil current,
+// Record format: docs/accelerometer/accelerometer-tilt-test.md (current_mA = force-coil current,
 // readout_head_angle_deg = dial angle, one segment per dial position).
 #include <cmath>
 #include <memory>
@@ -35,7 +35,7 @@ struct AccelTiltCliOptions {
 void AddCommon(CLI::App* cmd, AccelTiltCliOptions& o) {
   cmd->add_option("--input", o.input,
                   "record CSV: position, current_mA, readout_head_angle_deg "
-                  "(docs/accelerometer-tilt-test.md)")
+                  "(docs/accelerometer/accelerometer-tilt-test.md)")
       ->required();
   cmd->add_option("--gravity", o.gravity_mps2,
                   "local gravity, m/s² (default: the file's gravity_mps2, else WGS84 normal)");

@@ -1,7 +1,7 @@
 // gyrolab reduce accel-transient-response --input FILE [--channel C] [--input-channel C]
 //                                         [--band PCT] [--json] [--out DIR]
-// Transient response of an accelerometer (docs/accelerometer-transient-response.md): the
-// feedback current through releases off the stops (or steps) → t_63, settling, overshoots,
+// Transient response of an accelerometer (docs/accelerometer/accelerometer-transient-response.md):
+// the feedback current through releases off the stops (or steps) → t_63, settling, overshoots,
 // zeta, f_n.
 #include <memory>
 #include <string>
@@ -67,7 +67,7 @@ Action AddReduceAccelTransientCommand(CLI::App& reduce) {
       "accel-transient-response",
       "Accelerometer transient response off the stops: t_63, settling, overshoots, zeta, f_n");
   cmd->add_option("--input", o->input,
-                  "record CSV with time_s and readout columns (docs/record-csv.md)")
+                  "record CSV with time_s and readout columns (docs/reference/record-csv.md)")
       ->required();
   cmd->add_option("--channel", o->channel, "feedback current readout channel (A)")
       ->default_val(o->channel);

@@ -2,8 +2,9 @@
 //                                [--batches N] [--latitude DEG] [--gravity MPS2] [--json]
 //                                [--out DIR]
 // Vibration-induced error and cross-axis vibration of an accelerometer on the shaker
-// (docs/accelerometer-vibration.md): current_mA, readout_table_acceleration_{ia,pa,ha}_mps2
-// and time_s; one position per dwell, the vibration-off reference among them.
+// (docs/accelerometer/accelerometer-vibration.md): current_mA,
+// readout_table_acceleration_{ia,pa,ha}_mps2 and time_s; one position per dwell, the vibration-off
+// reference among them.
 #include <cmath>
 #include <memory>
 #include <string>

@@ -1,6 +1,6 @@
 // gyrolab reduce drift-run --input FILE --latitude DEG --scale-factor DEG_PER_H_PER_MA
 //                          [--averaging-s 60] [--no-noise-fit] [--json] [--out DIR]
-// Drift runs from a record CSV (docs/drift-runs.md): time_s, position (the run number), ia,
+// Drift runs from a record CSV (docs/gyro/drift-runs.md): time_s, position (the run number), ia,
 // oa, current_mA. The earth rate along IA of the first run's orientation is removed.
 #include <cmath>
 #include <memory>
@@ -13,7 +13,7 @@
 #include "gyrolab/earth/earth_rate.h"
 #include "gyrolab/io/json_output.h"
 #include "gyrolab/records/csv.h"
-#include "gyrolab/reduction/drift_run.h"
+#include "gyrolab/reduction/gyro/drift_run.h"
 #include "output.h"
 
 namespace gyrolab::cli {

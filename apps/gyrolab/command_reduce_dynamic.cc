@@ -1,14 +1,14 @@
 // gyrolab reduce frequency-response --input FILE [--angle-channel C] [--output-channel C]
 // gyrolab reduce step-response --input FILE [--rate-channel C] [--output-channel C] [--band %]
-// Rate-gyro dynamic tests from a record CSV (docs/dynamic-tests.md, "Lab files").
+// Rate-gyro dynamic tests from a record CSV (docs/gyro/dynamic-tests.md, "Lab files").
 #include <memory>
 
 #include "commands.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/io/json_output.h"
 #include "gyrolab/records/csv.h"
-#include "gyrolab/reduction/dynamic/frequency_response.h"
-#include "gyrolab/reduction/dynamic/step_response.h"
+#include "gyrolab/reduction/gyro/frequency_response.h"
+#include "gyrolab/reduction/gyro/step_response.h"
 #include "output.h"
 
 namespace gyrolab::cli {
@@ -26,7 +26,7 @@ struct DynamicOptions {
 void AddCommon(CLI::App* cmd, DynamicOptions& o) {
   cmd->add_option("--input", o.input,
                   "record CSV with time_s, position, ia, oa and readout_ columns "
-                  "(docs/dynamic-tests.md)")
+                  "(docs/gyro/dynamic-tests.md)")
       ->required();
   cmd->add_option("--output-channel", o.output_channel, "gyro output readout channel (V)")
       ->default_val(o.output_channel);

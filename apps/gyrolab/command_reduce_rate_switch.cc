@@ -2,7 +2,7 @@
 //                            [--json] [--out DIR]
 // gyrolab reduce rate-gyro-mass-unbalance --input FILE --sensitivity V_PER_DEG_PER_S
 //                            [--output-channel C] [--latitude DEG] [--json] [--out DIR]
-// Record formats: docs/dynamic-tests.md ("Rate-switch tests", "Mass unbalance of a rate
+// Record formats: docs/gyro/dynamic-tests.md ("Rate-switch tests", "Mass unbalance of a rate
 // gyro"): the table rate as readout_table_rate_deg_per_s, the contact as readout_contact_si
 // (0 open, 1 closed); the pickoff as readout_pickoff_voltage_V with ia/oa per position.
 #include <cmath>
@@ -14,8 +14,8 @@
 #include "gyrolab/core/units.h"
 #include "gyrolab/io/json_output.h"
 #include "gyrolab/records/csv.h"
-#include "gyrolab/reduction/dynamic/rate_gyro_mass_unbalance.h"
-#include "gyrolab/reduction/dynamic/rate_switch_test.h"
+#include "gyrolab/reduction/gyro/rate_gyro_mass_unbalance.h"
+#include "gyrolab/reduction/gyro/rate_switch.h"
 #include "output.h"
 
 namespace gyrolab::cli {
@@ -97,7 +97,7 @@ ReduceSubcommands AddReduceRateSwitchCommands(CLI::App* reduce) {
       "Rate-switch tests (p. 7): time to close/open, closings under oscillation, rate to close");
   AddCommon(sw_cmd, *sw,
             "record CSV: time_s, position 1-4, readout_table_rate_deg_per_s, readout_contact_si "
-            "(docs/dynamic-tests.md)");
+            "(docs/gyro/dynamic-tests.md)");
   sw_cmd->add_option("--rate-channel", sw->rate_channel, "table rate channel (rad/s)")
       ->default_val(sw->rate_channel);
   sw_cmd->add_option("--contact-channel", sw->contact_channel, "contact channel (0 open, 1 closed)")
@@ -108,7 +108,7 @@ ReduceSubcommands AddReduceRateSwitchCommands(CLI::App* reduce) {
       "Rate-gyro mass unbalance from a 360 deg turn about OA (p. 6): MU_IA, MU_SA, null");
   AddCommon(mu_cmd, *mu,
             "record CSV: time_s, position, ia, oa, readout_pickoff_voltage_V "
-            "(docs/dynamic-tests.md)");
+            "(docs/gyro/dynamic-tests.md)");
   mu_cmd
       ->add_option("--sensitivity", mu->sensitivity,
                    "the gyro's voltage sensitivity S, V per deg/s (frequency-response test)")

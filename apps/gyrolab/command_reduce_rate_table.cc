@@ -1,7 +1,7 @@
 // gyrolab reduce rate-table --input FILE --latitude DEG [--threshold-fraction F]
 //                           [--limit-tolerance PCT] [--capture-tolerance PCT] [--json] [--out DIR]
 // The record CSV: current_mA, readout_table_rate_deg_per_s (or _rad_per_s), position =
-// 1000·series + step, ia/oa of the case (docs/rate-table-tests.md).
+// 1000·series + step, ia/oa of the case (docs/gyro/rate-table-tests.md).
 #include <cmath>
 #include <memory>
 
@@ -9,9 +9,9 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/io/json_output.h"
-#include "gyrolab/io/rate_table_job.h"
+#include "gyrolab/jobs/gyro/rate_table_job.h"
 #include "gyrolab/records/csv.h"
-#include "gyrolab/reduction/rate_table.h"
+#include "gyrolab/reduction/gyro/rate_table.h"
 #include "output.h"
 
 namespace gyrolab::cli {
@@ -49,7 +49,7 @@ int Reduce(const RateTableReduceOptions& o) {
   nlohmann::json doc = io::ResultDocument("reduce rate-table", result.ToFigures());
   doc["input"] = o.input;
   doc["quality_flags"] = result.quality_flags;
-  doc["details"] = io::RateTableDetails(result);
+  doc["details"] = jobs::RateTableDetails(result);
   return Emit(o.out, o.json, doc, result.Report());
 }
 
@@ -63,7 +63,7 @@ std::function<std::optional<int>()> AddReduceRateTableCommand(CLI::App& reduce) 
       "resolution, input limits");
   cmd->add_option("--input", o->input,
                   "record CSV: position (1000·series + step), ia, oa, current_mA, "
-                  "readout_table_rate_deg_per_s (docs/rate-table-tests.md)")
+                  "readout_table_rate_deg_per_s (docs/gyro/rate-table-tests.md)")
       ->required();
   cmd->add_option("--latitude", o->latitude_deg, "site latitude, degrees north")->required();
   cmd->add_option("--gravity", o->gravity_mps2, "local gravity, m/s² (default WGS84 normal)");

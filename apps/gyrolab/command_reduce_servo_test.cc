@@ -1,7 +1,7 @@
 // gyrolab reduce servo-test --input FILE --precise-angle DEG [--timings N] [--latitude DEG]
 //                           [--json] [--out DIR]
 // gyrolab reduce torquer-linearity --input FILE [--latitude DEG] [--json] [--out DIR]
-// Record formats: docs/servo-test.md (table angle as readout_table_angle_deg, the supply
+// Record formats: docs/gyro/servo-test.md (table angle as readout_table_angle_deg, the supply
 // current as current_mA, segments numbered 10·series + position for the servo test).
 #include <cmath>
 #include <memory>
@@ -12,8 +12,8 @@
 #include "gyrolab/core/units.h"
 #include "gyrolab/io/json_output.h"
 #include "gyrolab/records/csv.h"
-#include "gyrolab/reduction/servo_test.h"
-#include "gyrolab/reduction/torquer_linearity.h"
+#include "gyrolab/reduction/gyro/servo.h"
+#include "gyrolab/reduction/gyro/torquer_linearity.h"
 #include "output.h"
 
 namespace gyrolab::cli {
@@ -30,7 +30,7 @@ struct ServoReduceOptions {
 void AddInputOptions(CLI::App* cmd, ServoReduceOptions& o) {
   cmd->add_option("--input", o.input,
                   "record CSV: time_s, position, ia, oa, readout_table_angle_deg "
-                  "(docs/servo-test.md)")
+                  "(docs/gyro/servo-test.md)")
       ->required();
   cmd->add_option("--latitude", o.latitude_deg,
                   "site latitude, degrees north (default: the file's latitude_deg)");

@@ -9,7 +9,7 @@
 #include "gyrolab/core/units.h"
 #include "gyrolab/io/json_output.h"
 #include "gyrolab/records/csv.h"
-#include "gyrolab/reduction/tumble.h"
+#include "gyrolab/reduction/gyro/tumble.h"
 #include "output.h"
 
 namespace gyrolab::cli {
@@ -80,7 +80,7 @@ Action AddReduceTumbleCommand(CLI::App& reduce) {
       "Tumble test (IEEE Std 517): harmonic fit vs table angle → R, MU_IA, MU_SA, S, K check");
   cmd->add_option("--input", o->input,
                   "record CSV: position (revolution/step), ia, oa, current_mA, "
-                  "readout_table_angle_deg (docs/tumble-test.md)")
+                  "readout_table_angle_deg (docs/gyro/tumble-test.md)")
       ->required();
   cmd->add_option("--scale-factor", o->scale_factor, "nominal torquer scale factor, deg/h/mA")
       ->required();

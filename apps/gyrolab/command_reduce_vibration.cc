@@ -1,6 +1,6 @@
 // gyrolab reduce vibration --input FILE --scale-factor DEG_PER_H_PER_MA [--reference N]
 //                          [--batches N] [--json] [--out DIR]
-// Drift change under vibration from a shaker record (docs/error-mechanisms.md, "Vibration on
+// Drift change under vibration from a shaker record (docs/gyro/error-mechanisms.md, "Vibration on
 // the shaker"): current_mA, readout_table_acceleration_ia_mps2 and
 // readout_table_acceleration_sa_mps2 (the shaker's control accelerometer), one position per
 // vibration level, the reference (vibration off) numbered 1.
@@ -13,7 +13,7 @@
 #include "gyrolab/core/units.h"
 #include "gyrolab/io/json_output.h"
 #include "gyrolab/records/csv.h"
-#include "gyrolab/reduction/vibration_drift.h"
+#include "gyrolab/reduction/gyro/vibration_drift.h"
 #include "output.h"
 
 namespace gyrolab::cli {
@@ -58,7 +58,7 @@ ReduceSubcommands AddReduceVibrationCommand(CLI::App* reduce) {
       "vibration", "Drift change under vibration on a shaker (pp. 33-35): S vs <a_i a_s>");
   cmd->add_option("--input", o->input,
                   "record CSV: position, current_mA, readout_table_acceleration_ia_mps2, "
-                  "readout_table_acceleration_sa_mps2 (docs/error-mechanisms.md)")
+                  "readout_table_acceleration_sa_mps2 (docs/gyro/error-mechanisms.md)")
       ->required();
   cmd->add_option("--scale-factor", o->scale_factor,
                   "torquer scale factor K, deg/h per mA (six-position rate test)")

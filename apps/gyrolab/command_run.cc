@@ -10,7 +10,7 @@
 
 #include "commands.h"
 #include "gyrolab/io/json_output.h"
-#include "gyrolab/io/scenario_jobs.h"
+#include "gyrolab/jobs/job_registry.h"
 #include "gyrolab/records/csv.h"
 #include "output.h"
 
@@ -39,8 +39,8 @@ Action AddRunCommand(CLI::App& app) {
     const std::optional<std::uint64_t> seed =
         o->seed_given ? std::optional<std::uint64_t>(static_cast<std::uint64_t>(o->seed))
                       : std::nullopt;
-    const io::JobOutput result =
-        o->scenario.empty() ? io::RunDefaultJob(seed) : io::RunScenarioFile(o->scenario, seed);
+    const jobs::JobOutput result =
+        o->scenario.empty() ? jobs::RunDefaultJob(seed) : jobs::RunScenarioFile(o->scenario, seed);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

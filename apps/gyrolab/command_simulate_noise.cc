@@ -26,7 +26,7 @@
 #include "gyrolab/io/atomic_file.h"
 #include "gyrolab/io/hdf5_series.h"
 #include "gyrolab/io/json_output.h"
-#include "gyrolab/reduction/noise/noise_simulation.h"
+#include "gyrolab/reduction/series/noise/noise_simulation.h"
 #include "output.h"
 #include "progress.h"
 

@@ -5,7 +5,8 @@
 //   WhiteNoise   y_k = (N/√Δt)·w_k.  N is the √ of the two-sided PSD per Hz (IEEE Std 952),
 //                e.g. angle random walk in rad/√s when y is a rate. Allan meaning (IEEE Std
 //                952 C.1): σ_A(τ) = N/√τ for τ a multiple of Δt. The held sequence has, at
-//                low frequency, two-sided PSD N² and one-sided PSD 2N² (docs/conventions.md).
+//                low frequency, two-sided PSD N² and one-sided PSD 2N²
+//                (docs/reference/conventions.md).
 //   RandomWalk   y_{k+1} = y_k + K·√Δt·w_k.  K per √s (rate random walk in rad/s/√s when y is a
 //                rate). Allan meaning σ_A(τ) = K·√(τ/3).
 //   GaussMarkov  first-order Gauss-Markov with standard deviation σ and correlation time T_c,

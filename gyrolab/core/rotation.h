@@ -3,7 +3,7 @@
 // quaternions, aerospace Euler angles, rotation vectors, re-orthonormalisation, and the
 // local-level direction codes a lab sheet uses ("IA North, SRA Down").
 //
-// Conventions (the same everywhere in gyrolab; see docs/frames.md):
+// Conventions (the same everywhere in gyrolab; see docs/reference/frames.md):
 //   - R_ab maps b-frame components of a vector to a-frame components: v_a = R_ab · v_b. Its
 //     columns are b's axes resolved in a. R_ba = R_abᵀ, and R_ac = R_ab · R_bc.
 //   - Quaternions are Hamilton (i² = j² = k² = ijk = -1), scalar first: q = w + x i + y j + z k.

@@ -374,4 +374,16 @@ inline constexpr auto ppm_per_year = ppm / year;
 inline constexpr auto ppm_per_mA = ppm / mA;
 inline constexpr auto g_cm = gram * cm;  // pendulosity m·l
 
+// Plain-double angle conversions for messages and kernels that hold radians as double.
+// DegreesFromRadians is rad·180/π evaluated in that order, and the two factors are the
+// correctly rounded 180/π and π/180, so every caller gets the same bits it got before these
+// were shared (`.in(deg)` divides by π/180 instead, which can differ in the last bit).
+constexpr double DegreesFromRadians(double radians) { return radians * 180.0 / std::numbers::pi; }
+inline constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
+inline constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+// A rate held as a plain double in rad/s, in °/h.
+constexpr double DegreesPerHourFromSi(double rate_si) {
+  return AngularRate::FromSi(rate_si).in(deg_per_h);
+}
+
 }  // namespace gyrolab::units

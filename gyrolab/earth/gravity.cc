@@ -8,13 +8,13 @@
 #include <GeographicLib/NormalGravity.hpp>
 
 #include "gyrolab/core/contracts.h"
+#include "gyrolab/core/units.h"
 
 namespace gyrolab::earth {
 namespace {
 
 // Degrees per radian, for GeographicLib's degree arguments and for messages (core/units.h is
 // not used here, see the earth module's dependency note in earth_constants.h).
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 std::string Format(double value) {
   std::ostringstream out;
@@ -25,7 +25,7 @@ std::string Format(double value) {
 
 // Latitude and height checks shared by both entry points.
 void CheckPoint(const char* function, double latitude_rad, double height_m) {
-  const double latitude_deg = latitude_rad * kDegPerRad;
+  const double latitude_deg = latitude_rad * units::kDegreesPerRadian;
   Require(std::isfinite(latitude_rad) && std::fabs(latitude_rad) <= std::numbers::pi / 2,
           std::string(function) + ": latitude = " + Format(latitude_deg) + " deg",
           "must be within [-90, 90] deg");
@@ -45,8 +45,8 @@ Eigen::Vector3d GravityNed(double latitude_rad, double height_m) {
   // GeographicLib resolves γ in the local east-north-up frame at (λ, h): γ_y north, γ_z up.
   double gamma_north = 0.0;
   double gamma_up = 0.0;
-  GeographicLib::NormalGravity::WGS84().Gravity(latitude_rad * kDegPerRad, height_m, gamma_north,
-                                                gamma_up);
+  GeographicLib::NormalGravity::WGS84().Gravity(latitude_rad * units::kDegreesPerRadian, height_m,
+                                                gamma_north, gamma_up);
   // ENU → NED: north stays, down = −up.
   return Eigen::Vector3d(gamma_north, 0.0, -gamma_up);
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "gyrolab/core/contracts.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/gravity.h"
 
 namespace gyrolab::earth {
@@ -14,8 +15,6 @@ namespace {
 
 // Degree ↔ radian for the degree-valued constructor and messages (local on purpose: the
 // earth module does not depend on core/units.h yet).
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 // Height range of a valid site: the deepest mine shafts to the edge of space, m.
 constexpr double kMinHeightM = -12'000.0;
@@ -33,14 +32,14 @@ std::string Field(const char* field, double value, const char* unit) {
 
 void Site::Validate() const {
   // Geodetic latitude within the ellipsoid's range (NaN fails every comparison).
-  const double latitude_deg = latitude_rad * kDegPerRad;
+  const double latitude_deg = latitude_rad * units::kDegreesPerRadian;
   Require(std::fabs(latitude_rad) <= std::numbers::pi / 2, Field("latitude", latitude_deg, "deg"),
           "must be within [-90, 90] deg");
   // Longitude and azimuth: any finite angle.
-  Require(std::isfinite(longitude_rad), Field("longitude", longitude_rad * kDegPerRad, "deg"),
-          "must be finite");
-  Require(std::isfinite(azimuth_rad), Field("azimuth", azimuth_rad * kDegPerRad, "deg"),
-          "must be finite");
+  Require(std::isfinite(longitude_rad),
+          Field("longitude", longitude_rad * units::kDegreesPerRadian, "deg"), "must be finite");
+  Require(std::isfinite(azimuth_rad),
+          Field("azimuth", azimuth_rad * units::kDegreesPerRadian, "deg"), "must be finite");
   // Height within a range where a lab or a vehicle at rest can be.
   Require(height_m >= kMinHeightM && height_m <= kMaxHeightM, Field("height", height_m, "m"),
           "must be within [-12000, 100000] m");
@@ -58,8 +57,8 @@ double Site::LocalGravity() const {
 
 Site Site::AtDegrees(double latitude_deg, double longitude_deg, double height_m) {
   Site site;
-  site.latitude_rad = latitude_deg * kRadPerDeg;
-  site.longitude_rad = longitude_deg * kRadPerDeg;
+  site.latitude_rad = latitude_deg * units::kRadiansPerDegree;
+  site.longitude_rad = longitude_deg * units::kRadiansPerDegree;
   site.height_m = height_m;
   // gravity_mps2 stays 0: LocalGravity() then gives WGS84 normal gravity at the site.
   site.Validate();

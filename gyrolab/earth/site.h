@@ -3,7 +3,7 @@
 // gravity magnitude there, and the azimuth of the lab's reference (the test-stand or table
 // north mark) from true north. All SI: radians, metres, m/s².
 //
-// Local-level frame n is NED (north, east, down); see docs/frames.md.
+// Local-level frame n is NED (north, east, down); see docs/reference/frames.md.
 #include <string>
 
 namespace gyrolab::earth {

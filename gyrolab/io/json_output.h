@@ -1,5 +1,5 @@
 #pragma once
-// The JSON result document every --json command prints (schema in docs/json-output.md):
+// The JSON result document every --json command prints (schema in docs/reference/json-output.md):
 //   {"gyrolab": VERSION, "command": "...", "figures": [{"name", "value", "unit",
 //    "uncertainty", "truth"?, "description"}], ...command-specific members}
 // "uncertainty" is null when a figure has none; "truth" appears only for simulated runs.

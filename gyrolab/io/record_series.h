@@ -1,6 +1,6 @@
 #pragma once
-// One channel of a gyrolab test record (records/csv.h, docs/record-csv.md) as a sample series
-// for the drift analyses (allan, drift, psd with `--format record`), so that a simulated or
+// One channel of a gyrolab test record (records/csv.h, docs/reference/record-csv.md) as a sample
+// series for the drift analyses (allan, drift, psd with `--format record`), so that a simulated or
 // lab record is analysed without re-exporting it:
 //   - a current channel (the readout "torquer_current", amperes, or a truth channel ending in
 //     "_A") is converted by a scale factor given in the declared unit per mA — a captured

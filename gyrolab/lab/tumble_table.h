@@ -1,7 +1,7 @@
 #pragma once
 // TumbleTable: the rotary table of the tumble test (IEEE Std 517 practice). The gyro is mounted
 // with its output axis OA along the table axis; the table turns the case about OA through the
-// table angle θ, so IA and SA sweep the plane normal to the axis (docs/tumble-test.md):
+// table angle θ, so IA and SA sweep the plane normal to the axis (docs/gyro/tumble-test.md):
 //
 //   R_nc(θ) = Exp([α×]) · R_n0 · Ry(θ) · Exp([δ×])        case-to-NED rotation
 //   w_ib_c  = R_ncᵀ ω_ie_n + Exp([δ×])ᵀ (0, θ̇, 0)          earth rate + table rate about OA

@@ -3,14 +3,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/random.h"
 #include "gyrolab/core/units.h"
 
 namespace gyrolab::lab {
-namespace {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-}  // namespace
+namespace {}  // namespace
 
 void VibrationProfileParameters::Validate() const {
   Require(direction.allFinite() && direction.norm() > 0, "shaker direction",

@@ -1,4 +1,4 @@
-// Record CSV reader and writer (declared in csv.h; format reference docs/record-csv.md).
+// Record CSV reader and writer (declared in csv.h; format reference docs/reference/record-csv.md).
 #include "gyrolab/records/csv.h"
 
 #include <algorithm>

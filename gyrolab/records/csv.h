@@ -1,6 +1,6 @@
 #pragma once
 // The record CSV format: a lab's (or a simulation's) test record as one comma-separated text
-// file. Reference with an example: docs/record-csv.md.
+// file. Reference with an example: docs/reference/record-csv.md.
 //
 //   # gyrolab_record = 1                 optional metadata lines "# key = value", before the
 //   # procedure = six-position-rate      header: gyrolab_record (format version, 1),

@@ -1,6 +1,6 @@
 #pragma once
 // The six positions of the six-position SERVO test (handbook pp. 13-14, fig 13; derivation in
-// docs/servo-test.md). The servo table turns the case about IA, so the table keeps turning
+// docs/gyro/servo-test.md). The servo table turns the case about IA, so the table keeps turning
 // only while the earth rate along IA dominates the drift ("the component of earth's rate
 // along the gyro input axis is greater than the algebraic sum of mass unbalance and
 // restraints", p. 13): every position has IA vertical or along the meridian.

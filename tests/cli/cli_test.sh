@@ -412,7 +412,7 @@ expect_fail rate_table_step_series "rt_series.csv.*threshold series has 16 segme
 sed 's/ladder_deg_per_h = \[50, 100, 200\]/ladder_deg_per_h = [50, 100, 300]/' "$src/tests/cli/short_rate_table.toml" >"$work/rt_range.toml"
 expect_fail rate_table_scenario_range "rt_range.toml:[0-9]+:[0-9]+: procedure.ladder_deg_per_h: .*capture range" -- "$gyrolab" run "$work/rt_range.toml" --out "$work/out"
 
-# --- drift runs and vibration (docs/drift-runs.md, docs/error-mechanisms.md) -------------------
+# --- drift runs and vibration (docs/gyro/drift-runs.md, docs/gyro/error-mechanisms.md) -------------------
 printf '[scenario]\nprocedure = "drift-run"\nseed = 2\n[drift_run]\nruns = 2\nrun_h = 0.5\nsample_rate_hz = 10.0\nkeep_record = true\n' >"$work/drift_run.toml"
 expect_ok drift_run_json -- "$gyrolab" run "$work/drift_run.toml" --json --out "$work/drun"
 python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
@@ -470,7 +470,7 @@ expect_fail reduce_vibration_scale_factor "--scale-factor 0.000000: must be > 0"
 printf '[scenario]\nprocedure = "vibration"\n[vibration]\npsd = "20:0.04"\n' >"$work/psd.toml"
 expect_fail vibration_psd "psd.toml:4:.*two points" -- "$gyrolab" run "$work/psd.toml" --out "$work/out"
 
-# --- rate gyro dynamic tests (docs/dynamic-tests.md) ------------------------------------------
+# --- rate gyro dynamic tests (docs/gyro/dynamic-tests.md) ------------------------------------------
 expect_ok run_step_response -- "$gyrolab" run "$src/scenarios/step_response.toml" --json --out "$work/step"
 python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
 import json, sys
@@ -497,7 +497,7 @@ printf '[scenario]\nprocedure = "frequency-response"\n[procedure]\nrate_amplitud
 expect_fail run_rate_beyond_stops "stops.toml:4:[0-9]+: procedure.rate_amplitude_deg_per_s: 90 deg/s reaches the gyro's stops" -- \
   "$gyrolab" run "$work/stops.toml" --out "$work/out"
 
-# --- rate switch and rate-gyro mass unbalance (docs/dynamic-tests.md) ---------------------------
+# --- rate switch and rate-gyro mass unbalance (docs/gyro/dynamic-tests.md) ---------------------------
 expect_ok run_rate_switch -- "$gyrolab" run "$src/scenarios/rate_switch.toml" --json --out "$work/switch"
 python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
 import json, sys
@@ -532,7 +532,7 @@ grep -v '^[^,]*,[234],' "$work/mu/record.csv" >"$work/mu_one.csv"
 expect_fail reduce_mass_unbalance_one_position "mu_one.csv.*3 positions" -- \
   "$gyrolab" reduce rate-gyro-mass-unbalance --input "$work/mu_one.csv" --sensitivity 0.225 --out "$work/out"
 
-# --- servo table: six-position servo test and torquer linearity (docs/servo-test.md) ----------
+# --- servo table: six-position servo test and torquer linearity (docs/gyro/servo-test.md) ----------
 expect_ok servo_run -- "$gyrolab" run "$src/scenarios/servo_test.toml" --seed 3 --json --out "$work/servo"
 python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
 import json, sys
@@ -622,7 +622,7 @@ if [[ -n "$(ls -A "$work/scratch")" ]]; then
   echo "FAIL allan_stream: scratch files left: $(ls "$work/scratch")"; failures=$((failures + 1))
 fi
 
-# --- accelerometer dividing-head tests (docs/accelerometer-tilt-test.md) ---------------------
+# --- accelerometer dividing-head tests (docs/accelerometer/accelerometer-tilt-test.md) ---------------------
 tilt="$src/examples/data/accel_tilt_record.csv"
 expect_ok accel_tilt_json -- "$gyrolab" reduce accel-tilt --input "$tilt" --json
 python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
@@ -669,7 +669,7 @@ expect_fail accel_saturated "accel_tilt_record.csv:.*saturation limit" -- "$gyro
 expect_fail accel_hinge_no_scale "scale-factor" -- "$gyrolab" reduce accel-hinge-axis --input "$src/examples/data/accel_hinge_record.csv" --out "$work/out"
 expect_fail accel_hinge_three_positions "no270.csv:.*dial angle 90° is not within .* of 0° or 180°" -- "$gyrolab" reduce accel-hinge-axis --input "$work/no270.csv" --scale-factor 1.5 --out "$work/out"
 
-# --- accelerometer linearity and centrifuge (docs/accelerometer-linearity.md) ----------------
+# --- accelerometer linearity and centrifuge (docs/accelerometer/accelerometer-linearity.md) ----------------
 acsv="$src/examples/data/accel_linearity_tilt.csv"
 expect_ok accel_linearity -- "$gyrolab" reduce accel-linearity --input "$acsv" --json --out "$work/acl"
 python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
@@ -734,7 +734,7 @@ for dur, a in phases:
         vel += (a + k0 + k1 * a) * dt
         rows.append(f"telemetry,{t:.2f},{vel:.12f}")
 with open(sys.argv[1], "w") as f:
-    f.write("# sled record (docs/accelerometer-sled-test.md)\nkind,time_s,value\n" + "\n".join(rows) + "\n")
+    f.write("# sled record (docs/accelerometer/accelerometer-sled-test.md)\nkind,time_s,value\n" + "\n".join(rows) + "\n")
 PY
 expect_ok reduce_accel_sled -- "$gyrolab" reduce accel-sled --input "$work/sled.csv" --json --out "$work/sled"
 python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
@@ -844,7 +844,7 @@ expect_fail accel_centrifuge_zero_radius "accel_cen_zero.toml:4:.*radius_m" -- "
 printf '[scenario]\nprocedure = "accel-linearity"\n[test]\nstep_deg = 7\n' >"$work/accel_lin_step.toml"
 expect_fail accel_linearity_bad_step "accel_lin_step.toml:4:.*step_deg" -- "$gyrolab" run "$work/accel_lin_step.toml" --out "$work/out"
 
-# --- allan: MTOTDEV/TTOTDEV EDF conventions (--mtot-edf, docs/drift-analysis.md) -------------
+# --- allan: MTOTDEV/TTOTDEV EDF conventions (--mtot-edf, docs/analysis/drift-analysis.md) -------------
 # --mtot-edf stable32 reproduces every bound of Stable32's decade runs on PHASE.DAT to 1e-3;
 # the default (sp1065) is recorded in the document and differs by > 1e-2 at m = 100.
 phasedat="$src/../shared/data/stable32/phasedat"
@@ -1072,7 +1072,7 @@ printf '[scenario]\nprocedure = "accel-counting"\n[accelerometer]\ntype = "strin
 expect_fail accel_counting_unknown_type "count_bad_type.toml:4:.*unknown type 'strings'" -- "$gyrolab" run "$work/count_bad_type.toml" --out "$work/out"
 printf '[scenario]\nprocedure = "accel-linearity"\n[accelerometer]\ntype = "piga"\n' >"$work/lin_piga.toml"
 expect_fail accel_linearity_counting_type "lin_piga.toml:4:.*accel-counting" -- "$gyrolab" run "$work/lin_piga.toml" --out "$work/out"
-# --- accelerometer frequency response and capture limits (docs/accelerometer-dynamic-tests.md)
+# --- accelerometer frequency response and capture limits (docs/accelerometer/accelerometer-dynamic-tests.md)
 expect_ok accel_freq_json -- "$gyrolab" run "$src/scenarios/accel_frequency_response.toml" --json --out "$work/accel_freq"
 python3 - "$work/stdout" <<'PY' || failures=$((failures + 1))
 import json, sys

@@ -12,7 +12,7 @@
 #include "gyrolab/instruments/gyro/model_equation_gyro.h"
 #include "gyrolab/lab/rig.h"
 #include "gyrolab/procedures/run.h"
-#include "gyrolab/reduction/drift/drift_signature.h"
+#include "gyrolab/reduction/series/drift/drift_signature.h"
 #include "gyrolab/sim/block.h"
 
 namespace gyrolab {

@@ -5,14 +5,14 @@
 
 #include <gtest/gtest.h>
 
-#include "gyrolab/io/six_position_job.h"
+#include "gyrolab/jobs/gyro/six_position_job.h"
 #include "gyrolab/records/csv.h"
 
 namespace gyrolab {
 namespace {
 
-io::SixPositionScenario Scenario(bool noise, std::uint64_t seed) {
-  io::SixPositionScenario s = io::DefaultSixPositionScenario();
+jobs::SixPositionScenario Scenario(bool noise, std::uint64_t seed) {
+  jobs::SixPositionScenario s = jobs::DefaultSixPositionScenario();
   s.seed = seed;
   if (!noise) {
     s.gyro.angle_random_walk = 0.0;
@@ -22,7 +22,7 @@ io::SixPositionScenario Scenario(bool noise, std::uint64_t seed) {
 }
 
 TEST(SixPositionRoundTrip, RecoversEveryCoefficientToOnePartPerMillionWithNoiseOff) {
-  const auto result = io::RunSixPositionJob(Scenario(false, 1));
+  const auto result = jobs::RunSixPositionJob(Scenario(false, 1));
   ASSERT_EQ(result.figures.size(), 6u);
   for (const auto& f : result.figures) {
     ASSERT_TRUE(f.truth.has_value()) << f.name;
@@ -36,7 +36,7 @@ TEST(SixPositionRoundTrip, RecoversCoefficientsWithinThreeSigmaOverSeveralSeeds)
   double sum_z2 = 0.0;
   int count = 0;
   for (std::uint64_t seed : {11u, 12u, 13u, 14u, 15u}) {
-    const auto result = io::RunSixPositionJob(Scenario(true, seed));
+    const auto result = jobs::RunSixPositionJob(Scenario(true, seed));
     for (const auto& f : result.figures) {
       ASSERT_TRUE(f.truth.has_value());
       ASSERT_GT(f.uncertainty, 0.0) << f.name;
@@ -56,7 +56,7 @@ TEST(SixPositionRoundTrip, RecoversCoefficientsWithinThreeSigmaOverSeveralSeeds)
 }
 
 TEST(SixPositionRoundTrip, TheWrittenRecordReducesToTheSameFigures) {
-  const auto result = io::RunSixPositionJob(Scenario(true, 3));
+  const auto result = jobs::RunSixPositionJob(Scenario(true, 3));
   std::ostringstream csv;
   records::WriteRecordCsv(result.record, csv);
   records::TestRecord loaded = records::ParseRecordCsv(csv.str(), "record.csv");
@@ -73,11 +73,11 @@ TEST(SixPositionRoundTrip, TheWrittenRecordReducesToTheSameFigures) {
 }
 
 TEST(SixPositionRoundTrip, SameSeedGivesTheSameRecord) {
-  const auto a = io::RunSixPositionJob(Scenario(true, 7));
-  const auto b = io::RunSixPositionJob(Scenario(true, 7));
+  const auto a = jobs::RunSixPositionJob(Scenario(true, 7));
+  const auto b = jobs::RunSixPositionJob(Scenario(true, 7));
   ASSERT_EQ(a.record.readouts[0].values.size(), b.record.readouts[0].values.size());
   EXPECT_EQ(a.record.readouts[0].values, b.record.readouts[0].values);
-  const auto c = io::RunSixPositionJob(Scenario(true, 8));
+  const auto c = jobs::RunSixPositionJob(Scenario(true, 8));
   EXPECT_NE(a.record.readouts[0].values, c.record.readouts[0].values);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Parameters of a force-balance pendulous accelerometer (handbook pp. 51-63, fig 60-61,
-// eq 88-89 and 101), all SI. docs/models/accelerometer.md derives every relation below.
+// eq 88-89 and 101), all SI. docs/reference/models/accelerometer.md derives every relation below.
 //
 // Case axes (IA, PA, HA), right-handed: IA the input (sensitive) axis, PA the pendulous axis
 // (hinge → centre of mass of the pendulum, at distance l), HA the hinge (output) axis. The
@@ -132,7 +132,8 @@ struct PendulousAccelParameters {
   void Validate() const;
 };
 
-// The handbook's table p. 55 as presets (docs/models/accelerometer.md lists every figure).
+// The handbook's table p. 55 as presets (docs/reference/models/accelerometer.md lists every
+// figure).
 //
 // InertialAccel(): Kearfott force-balance pendulous inertial type: loop natural frequency
 // 500 Hz ("above 300 cps"), damping 0.7 of critical (fluid), electrical-to-mechanical

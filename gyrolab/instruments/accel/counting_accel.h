@@ -1,6 +1,6 @@
 #pragma once
 // The counting accelerometers (handbook p. 52-53) behind one interface, for the lab jobs
-// (io/accel_counting_job.h): the vibrating-string accelerometer (VSA, eq 90-94), the PIGA
+// (jobs/accel/accel_counting_job.h): the vibrating-string accelerometer (VSA, eq 90-94), the PIGA
 // (eq 95-100) and the pulse-rebalanced pendulous accelerometer (p. 52). Each gives an
 // integer count whose rate is its output, and each count rate obeys the eq 101 form
 //   Ṅ = K1·(K0 + a + K2·a² + K3·a³),   a = f_IA (m/s²), Ṅ in counts/s          (*)

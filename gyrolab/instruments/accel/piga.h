@@ -2,7 +2,7 @@
 // The pendulous integrating gyro accelerometer, PIGA (handbook p. 53, eq 95-100): a single-
 // axis gyro with an intentional unbalance (pendulosity m·l) on its float, mounted in a
 // gimbal turned about IA by a servo driven from the float pickoff. Derivation in
-// docs/models/accelerometer-types.md.
+// docs/reference/models/accelerometer-types.md.
 //
 //   float (output axis, floated: J_f ≪ B·τ)   B θ̇ = m·l·f_IA − H·(ω + ω_IA)     eq 95-96
 //   gimbal servo (about IA)                    J_g ω̇ = K_a θ − D_g ω

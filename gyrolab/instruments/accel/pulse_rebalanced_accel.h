@@ -2,7 +2,8 @@
 // The pulse-rebalanced (pulse-torqued) pendulous accelerometer (handbook p. 52, "Pulse
 // torquing"): constant-current pulses of constant width at a clock rate flow through the
 // force-balance coil, their polarity gated by the pickoff; each pulse is a fixed velocity
-// increment, so counting pulses gives velocity. Derivation in docs/models/accelerometer-types.md.
+// increment, so counting pulses gives velocity. Derivation in
+// docs/reference/models/accelerometer-types.md.
 //
 // Pendulum (floated, viscously damped, J/B ≪ clock period): B θ̇ = m·l·a_s − K_t·I(t). In
 // velocity units the pickoff reads the stored velocity x = (B/(m·l))·θ:

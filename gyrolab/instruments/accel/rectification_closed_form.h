@@ -1,8 +1,8 @@
 #pragma once
 // Closed form of the vibration-induced error of the captured pendulous accelerometer
 // (captured_pendulous_accel.h; handbook pp. 62-63, "Vibration-Induced Errors", "Cross Axis
-// Vibration Effects"), second order in the vibration amplitude. docs/accelerometer-vibration.md
-// derives it.
+// Vibration Effects"), second order in the vibration amplitude.
+// docs/accelerometer/accelerometer-vibration.md derives it.
 //
 // Input: a steady specific force f̄ (case axes IA, PA, HA; 1 g along IA in the handbook's test)
 // plus the sine a(t) = A d̂ sin ωt (d̂ = (cos Θ, sin Θ, 0) for vibration inclined at Θ from IA

@@ -12,7 +12,7 @@
 // Cycle counting: the phases φ_i = ∫ f_i dt (cycles); the velocity readout is
 //   V = (φ₁ − φ₂)·4δL²S/m  (= ∫ a dt with the servo), the counted cycle difference
 //   ⌊φ₁⌋ − ⌊φ₂⌋ its quantised form (one cycle = 4δL²S/m m/s).
-// Derivation in docs/models/accelerometer-types.md.
+// Derivation in docs/reference/models/accelerometer-types.md.
 // Outputs: f1, f2 (Hz), frequency_difference (Hz), cycle_difference (counted cycles),
 // velocity (m/s, from the phases), bias_tension (N).
 #include <memory>

@@ -12,7 +12,7 @@
 //                        quasi-statically the indicated rate ω_ind = K(i + k3 i³) follows
 //                        the sensed rate ω as a play operator of half-width w = M_s/H,
 //                        ω_ind ← clamp(ω_ind, ω − w, ω + w)  (StictionIndicatedRate), the
-//                        gyro's threshold/resolution mechanism (docs/rate-table-tests.md)
+//                        gyro's threshold/resolution mechanism (docs/gyro/rate-table-tests.md)
 //   taut-wire bias       M_tw, a residual torsional bias of the suspension: a directional
 //                        torque, the same sign whichever way the case turns, so CW and CCW
 //                        drifts differ by 2 M_tw/H (p. 32)
@@ -88,7 +88,7 @@ double AnisoelasticCoefficient(const AnisoelasticSuspension& s, double angular_m
 
 // Mean torque under a sinusoidal load f = A cos ωt along the direction at θ from SA in the
 // IA-SA plane, from the steady-state bearing response (eq 74 with damping; the derivation is
-// in docs/error-mechanisms.md): with D_k = −m A_k /(K_k − mω² + jωc_k) and P = D_i D_s*,
+// in docs/gyro/error-mechanisms.md): with D_k = −m A_k /(K_k − mω² + jωc_k) and P = D_i D_s*,
 //   ⟨M⟩ = ½ [(K_i − K_s) Re P − ω (c_i + c_s) Im P]
 // which tends to ½ × eq 73 (the mean of cos²) as ω → 0 and vanishes for K_i = K_s, ζ = 0.
 double VibratoryAnisoelasticTorque(const AnisoelasticSuspension& s, double amplitude, double omega,

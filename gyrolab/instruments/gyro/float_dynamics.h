@@ -13,7 +13,7 @@
 //   ω_r    random drift rate, input random_drift (rad/s)
 //   M_tg   torque generator (torquer) torque about OA, input torque (N·m)
 //   M_err  error torques of p.mechanisms (friction, taut wire, flex leads, pickoff reaction;
-//          FloatErrorTorque, docs/error-mechanisms.md), zero by default, and pivot stiction
+//          FloatErrorTorque, docs/gyro/error-mechanisms.md), zero by default, and pivot stiction
 //          −M_s sat((θ − a)/z) with the pivot's anchor a as state x2 (only when M_s > 0):
 //          ȧ = θ̇ while sliding (|θ − a| = z, moving outward), 0 while stuck
 //   M_stop spring stops at ±stop_angle: a stiff contact K_s(|θ|−θ_s), K_s = J(2π·200 Hz)²,

@@ -9,7 +9,7 @@
 //   mass_unbalance_ia = MU_IA per unit specific force, positive when +IA is heavy: U_i = +mu_ia
 //   mass_unbalance_sa = MU_SA per unit specific force, positive when +SA is heavy: U_s = −mu_sa
 // (a mass δ along +SA under gravity along −IA gives torque −mgδ about OA;
-// docs/models/floated-gyro.md).
+// docs/reference/models/floated-gyro.md).
 #include <string>
 
 #include "gyrolab/instruments/gyro/error_mechanisms.h"

@@ -1,7 +1,7 @@
 #pragma once
 // The spring-restrained rate gyro and the rate switch as simulation diagrams (handbook
 // pp. 5-7; parameters and equations in rate_gyro_parameters.h, derivations in
-// docs/models/rate-gyro.md).
+// docs/reference/models/rate-gyro.md).
 //
 //   RateGyroGimbal  J θ̈ + B θ̇ + K θ = H ω_ia + M_u − M_f − M_stop            (eq 25)
 //     inputs w_ib_c (3), f_ib_c (3), case axes; outputs theta (rad), theta_dot (rad/s).

@@ -1,8 +1,8 @@
 #pragma once
 // Parameters of a spring-restrained single-degree-of-freedom rate gyro and of the rate switch
 // built on the same gimbal (handbook pp. 5-7, eq 25-33), all SI. Case axes IA, OA, SA as for
-// the floated gyro (docs/frames.md): H along +SA, a rate about +IA precesses the gimbal about
-// +OA, and the torsion bar holds it at θ = H ω / K (eq 31):
+// the floated gyro (docs/reference/frames.md): H along +SA, a rate about +IA precesses the gimbal
+// about +OA, and the torsion bar holds it at θ = H ω / K (eq 31):
 //
 //   J θ̈ + B θ̇ + K θ = H ω_ia + M_u − M_f − M_stop                         (eq 25, 27)
 //

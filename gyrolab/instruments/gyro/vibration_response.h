@@ -1,7 +1,7 @@
 #pragma once
 // Time simulations of the two vibration-driven drift mechanisms of pp. 33-35, integrated by
 // RK4 rather than taken from their formulas, so that the tests can hold the simulation
-// against eq 73-74 and eq 77 (docs/error-mechanisms.md):
+// against eq 73-74 and eq 77 (docs/gyro/error-mechanisms.md):
 //
 // 1. Anisoelastic rotor (fig 44): the rotor, of mass m, displaced δ = (δ_i, δ_s) on its
 //    bearings in the IA-SA plane by the load of the case's specific force f(t):

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
-#include "gyrolab/reduction/allan/deviations.h"
+#include "gyrolab/reduction/series/allan/deviations.h"
 
 namespace gyrolab::io {
 namespace {

@@ -23,9 +23,9 @@
 #include "gyrolab/core/memory.h"
 #include "gyrolab/io/hdf5_series.h"
 #include "gyrolab/io/test/series_test_files.h"
-#include "gyrolab/reduction/allan/deviations.h"
-#include "gyrolab/reduction/allan/noise_id.h"
-#include "gyrolab/reduction/allan/tau_grid.h"
+#include "gyrolab/reduction/series/allan/deviations.h"
+#include "gyrolab/reduction/series/allan/noise_id.h"
+#include "gyrolab/reduction/series/allan/tau_grid.h"
 
 namespace gyrolab::io {
 namespace {

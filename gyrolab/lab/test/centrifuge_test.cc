@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/earth/earth_constants.h"
 #include "gyrolab/lab/added_weight.h"
@@ -18,8 +19,6 @@
 
 namespace gyrolab::lab {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 struct Outputs {
   Eigen::Vector3d w, f;

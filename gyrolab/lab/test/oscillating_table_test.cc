@@ -7,14 +7,13 @@
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/earth/earth_constants.h"
 #include "gyrolab/earth/earth_rate.h"
 #include "gyrolab/sim/simulator.h"
 
 namespace gyrolab::lab {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 sim::Simulator Table(const OscillatingTableParameters& p) {
   sim::DiagramBuilder b("root");

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/rotation.h"
 #include "gyrolab/earth/earth_constants.h"
 #include "gyrolab/lab/dividing_head.h"
@@ -12,8 +13,6 @@
 
 namespace gyrolab::lab {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 struct TableState {
   Eigen::Vector3d w, f;

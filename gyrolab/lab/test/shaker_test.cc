@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/earth/earth_constants.h"
 #include "gyrolab/lab/test_stand.h"
@@ -15,7 +16,6 @@
 namespace gyrolab::lab {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kG0 = 9.80665;
 
 TEST(VibrationProfile, SineAlongAnInclinedDirection) {

@@ -5,13 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/earth/earth_constants.h"
 #include "gyrolab/sim/simulator.h"
 
 namespace gyrolab::lab {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 struct Outputs {
   Eigen::Vector3d w, f;

@@ -7,7 +7,7 @@
 
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/units.h"
-#include "gyrolab/procedures/catalog/vibration_test.h"
+#include "gyrolab/procedures/catalog/vibration.h"
 
 namespace gyrolab::procedures {
 

@@ -3,7 +3,7 @@
 // "Capture Limits"): the accelerometer mounted on lab::Shaker with IA along the vibration
 // axis (the sine direction d̂ = IA in case axes), one sine dwell per (frequency, amplitude) —
 // settle, then record — one labelled segment each (positions 1, 2, ... in dwell order), run
-// by procedures/catalog/vibration_test.h (one rig per dwell: the shaker's vibration is a
+// by procedures/catalog/vibration.h (one rig per dwell: the shaker's vibration is a
 // fixture parameter). The record holds what a lab has:
 //   table_acceleration_ia_mps2  the shaker's reference accelerometer along IA (input), m/s²
 //   table_acceleration_sa_mps2  the same along the case's third axis (HA), m/s²

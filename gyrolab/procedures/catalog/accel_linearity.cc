@@ -4,13 +4,12 @@
 #include <numbers>
 #include <string>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
 
 namespace gyrolab::procedures {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 std::string Number(double v) {
   std::string s = std::to_string(v);

@@ -6,13 +6,12 @@
 
 #include <fmt/format.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/lab/dividing_head.h"
 
 namespace gyrolab::procedures {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 void AddPosition(Procedure& p, int position, double angle_rad, const DialTestOptions& o) {
   const std::string label =

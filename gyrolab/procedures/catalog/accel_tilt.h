@@ -3,8 +3,8 @@
 // rig whose fixture is a lab::DividingHead named "head" (its command input "dial_angle" is
 // exported by lab::Mount, its angle output as "head_angle"). The head's TableGeometry decides
 // the rotation: axis along HA (or PA) for the tilt test, along IA for the hinge test
-// (docs/accelerometer-tilt-test.md). Per position: command the dial, settle (not recorded),
-// record. Positions are numbered 1, 2, ... in order.
+// (docs/accelerometer/accelerometer-tilt-test.md). Per position: command the dial, settle (not
+// recorded), record. Positions are numbered 1, 2, ... in order.
 #include <vector>
 
 #include "gyrolab/procedures/procedure.h"

@@ -8,17 +8,17 @@
 namespace gyrolab::procedures {
 namespace {
 
-void RequirePositive(double v, const char* what) {
+void RequireFinitePositive(double v, const char* what) {
   Require(std::isfinite(v) && v > 0, what, "must be finite and > 0");
 }
 
 }  // namespace
 
 void AccelTransientOptions::Validate() const {
-  RequirePositive(settle_s, "transient-response test settle_s");
-  RequirePositive(hold_s, "transient-response test hold_s");
-  RequirePositive(response_s, "transient-response test response_s");
-  RequirePositive(sample_rate_hz, "transient-response test sample_rate_hz");
+  RequireFinitePositive(settle_s, "transient-response test settle_s");
+  RequireFinitePositive(hold_s, "transient-response test hold_s");
+  RequireFinitePositive(response_s, "transient-response test response_s");
+  RequireFinitePositive(sample_rate_hz, "transient-response test sample_rate_hz");
   Require(hold_s * sample_rate_hz >= 2.0 - 1e-9, "transient-response test hold_s",
           "must hold at least 2 samples before the release");
   Require(repeats >= 1 && repeats <= 1000, "transient-response test repeats", "must be 1 to 1000");

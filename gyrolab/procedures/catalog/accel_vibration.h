@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "gyrolab/procedures/catalog/vibration_test.h"
+#include "gyrolab/procedures/catalog/vibration.h"
 
 namespace gyrolab::procedures {
 

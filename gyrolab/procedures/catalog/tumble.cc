@@ -5,12 +5,11 @@
 
 #include <fmt/format.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/contracts.h"
 
 namespace gyrolab::procedures {
-namespace {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-}
+namespace {}
 
 void TumbleTestOptions::Validate() const {
   Require(revolutions >= 1, "tumble test revolutions", "must be >= 1 per direction");

@@ -7,12 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
 
 namespace gyrolab::procedures {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 TEST(AccelLinearityProcedure, OneCommandedAndRecordedSegmentPerDialAngle) {
   const Procedure p = AccelLinearityTest();

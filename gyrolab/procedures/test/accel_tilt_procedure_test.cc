@@ -1,7 +1,8 @@
 // The dividing-head accelerometer procedures on a rig: lab::DividingHead "head" holding a
 // stand-in accelerometer whose current is S0 (K0 + a_i + M0 a_j + N0 a_k) (eq 101, linear
-// terms): each segment's current follows the dial angle as docs/accelerometer-tilt-test.md
-// states for rotation about HA (tilt) and about IA (hinge).
+// terms): each segment's current follows the dial angle as
+// docs/accelerometer/accelerometer-tilt-test.md states for rotation about HA (tilt) and about IA
+// (hinge).
 #include "gyrolab/procedures/catalog/accel_tilt.h"
 
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
-#include "gyrolab/procedures/catalog/rate_table_test.h"
+#include "gyrolab/procedures/catalog/rate_table.h"
 
 namespace gyrolab::procedures {
 namespace {

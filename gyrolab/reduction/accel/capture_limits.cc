@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
@@ -15,7 +16,6 @@ namespace gyrolab::reduction::accel {
 namespace {
 
 namespace u = gyrolab::units;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // The bracket of the first step of `steps` meeting `met`.
 CaptureOnset Onset(const std::vector<CaptureStep>& steps, bool (*met)(const CaptureStep&)) {

@@ -2,7 +2,8 @@
 // Capture limits of a captured accelerometer on a shaker (handbook p. 63, "Capture Limits"):
 // at each selected frequency the sine amplitude along IA is stepped up (one segment per step,
 // the steps of one frequency together, amplitudes increasing) until capture is lost.
-// Derivation, criteria and example: docs/accelerometer-dynamic-tests.md ("Capture limits").
+// Derivation, criteria and example: docs/accelerometer/accelerometer-dynamic-tests.md ("Capture
+// limits").
 //
 // Per segment (sine_segment.h): the input amplitude |A| (reference accelerometer), the
 // feedback current's peak max|i_k|, its fitted offset d and amplitude |I|, and the pickoff
@@ -31,7 +32,7 @@
 
 #include "gyrolab/core/figure.h"
 #include "gyrolab/records/test_record.h"
-#include "gyrolab/reduction/estimate.h"
+#include "gyrolab/reduction/common/estimate.h"
 
 namespace gyrolab::reduction::accel {
 

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
@@ -16,12 +17,8 @@
 namespace gyrolab::reduction::accel {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Angles within 1 µrad are the same dial position; a dial reads to arc seconds (5 µrad).
-constexpr double kSameAngle = 1e-6;
-
-double Deg(double rad) { return rad * 180.0 / kPi; }
+constexpr double kSameDwellAngle = 1e-6;
 
 const records::Channel& Channel(const records::TestRecord& record, const std::string& src,
                                 const std::string& name, const std::string& column) {
@@ -125,18 +122,18 @@ std::vector<CountingDwell> CountingDwellsFromRecord(const records::TestRecord& r
             fmt::format("{}: time_s does not increase at {:.9g} s", where, record.time_s[i]));
       }
     }
-    if (hi - lo > kSameAngle) {
+    if (hi - lo > kSameDwellAngle) {
       throw InputError(fmt::format(
           "{}: the dial angle changes within the dwell ({:.6g} to {:.6g} deg): give each dial "
           "angle its own position number",
-          where, Deg(lo), Deg(hi)));
+          where, units::DegreesFromRadians(lo), units::DegreesFromRadians(hi)));
     }
     const double a = 0.5 * (lo + hi);
     for (const CountingDwell& prev : dwells) {
-      if (std::fabs(std::remainder(prev.angle_rad - a, 2 * kPi)) < kSameAngle) {
+      if (std::fabs(std::remainder(prev.angle_rad - a, 2 * kPi)) < kSameDwellAngle) {
         throw InputError(
             fmt::format("{}: dial angle {:.6g} deg duplicates {}: each angle must be measured once",
-                        where, Deg(a), prev.label));
+                        where, units::DegreesFromRadians(a), prev.label));
       }
     }
     // The count over the whole dwell. A step that goes back from the dwell's median step m by
@@ -170,7 +167,7 @@ std::vector<CountingDwell> CountingDwellsFromRecord(const records::TestRecord& r
     d.duration_s = record.time_s[s.end - 1] - record.time_s[s.begin];
     d.counts = net;
     BatchScatter(record, count.values, s, options.batches, d);
-    d.label = fmt::format("position {} ({:.6g} deg)", s.position, Deg(a));
+    d.label = fmt::format("position {} ({:.6g} deg)", s.position, units::DegreesFromRadians(a));
     largest_count = std::max(largest_count, std::fabs(net));
     dwells.push_back(d);
   }

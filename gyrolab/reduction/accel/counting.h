@@ -1,9 +1,9 @@
 #pragma once
-// Reduction of a counting accelerometer's multi-point tilt (docs/accelerometer-counting-tests.md):
-// the vibrating-string accelerometer (cycles of f₁ − f₂, handbook eq 94), the PIGA (encoder
-// counts of the gimbal angle, eq 100) and the pulse-rebalanced accelerometer (net pulses,
-// p. 52). Each dwell k at a known specific force a_k along IA gives a count ΔN_k over its
-// duration T_k (last sample minus first), so the rate
+// Reduction of a counting accelerometer's multi-point tilt
+// (docs/accelerometer/accelerometer-counting-tests.md): the vibrating-string accelerometer (cycles
+// of f₁ − f₂, handbook eq 94), the PIGA (encoder counts of the gimbal angle, eq 100) and the
+// pulse-rebalanced accelerometer (net pulses, p. 52). Each dwell k at a known specific force a_k
+// along IA gives a count ΔN_k over its duration T_k (last sample minus first), so the rate
 //   Ṅ_k = ΔN_k/T_k + r_k   (counts/s; r_k a known rate, e.g. the PIGA's earth rate about IA / q)
 // is fitted by weighted least squares (model_fit.h FitModelEquation, the eq 101 form)
 //   Ṅ = K1·(K0 + a + K2·a² + K3·a³)
@@ -38,7 +38,7 @@
 #include "gyrolab/core/figure.h"
 #include "gyrolab/records/test_record.h"
 #include "gyrolab/reduction/accel/model_fit.h"
-#include "gyrolab/reduction/estimate.h"
+#include "gyrolab/reduction/common/estimate.h"
 
 namespace gyrolab::reduction::accel {
 

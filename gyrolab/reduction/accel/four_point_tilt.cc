@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
@@ -16,7 +17,6 @@ namespace gyrolab::reduction {
 namespace {
 
 namespace u = gyrolab::units;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 double Wrap(double angle_rad) {
   double a = std::fmod(angle_rad, kTwoPi);
@@ -30,7 +30,7 @@ double AngleGap(double a, double b) {
 }
 double Deg(double rad) { return (rad * u::rad).in(u::deg); }
 
-std::string Where(const records::TestRecord& record) {
+std::string RecordLabel(const records::TestRecord& record) {
   return record.source.empty() ? std::string("record") : record.source;
 }
 
@@ -84,7 +84,7 @@ std::vector<DialPosition> DialPositions(const records::TestRecord& record,
   record.Validate();
   const auto& current = record.Readout(options.current_channel).values;
   const auto& angle = record.Readout(options.angle_channel).values;
-  const std::string where = Where(record);
+  const std::string where = RecordLabel(record);
   std::vector<int> found(nominal_rad.size(), -1);
   std::vector<DialPosition> positions(nominal_rad.size());
   for (std::size_t s = 0; s < record.segments.size(); ++s) {

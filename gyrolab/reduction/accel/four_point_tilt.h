@@ -2,7 +2,7 @@
 // Four-point (cardinal-point) tilt test of a force-balance pendulous accelerometer on a
 // dividing head (Kearfott 1967, pp. 56-58): bias from the zero-g positions (B1) and from the
 // one-g positions (B2), axis error γ, scale factor S, bias discrepancy BD = B1 − B2 and the
-// zero uncertainty V. Derivation from eq 101: docs/accelerometer-tilt-test.md.
+// zero uncertainty V. Derivation from eq 101: docs/accelerometer/accelerometer-tilt-test.md.
 //
 // Convention (the handbook's fig 64): the dividing-head axis is horizontal and along the
 // hinge axis HA (or the pendulous axis PA); the dial angle α is the tilt of IA from the
@@ -40,8 +40,8 @@
 #include "gyrolab/core/figure.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/records/test_record.h"
-#include "gyrolab/reduction/estimate.h"
-#include "gyrolab/reduction/six_position_rate.h"
+#include "gyrolab/reduction/common/estimate.h"
+#include "gyrolab/reduction/gyro/six_position_rate.h"
 
 namespace gyrolab::reduction {
 

@@ -9,21 +9,19 @@
 #include <fmt/format.h>
 #include <Eigen/Dense>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/reduction/accel/sine_segment.h"
-#include "gyrolab/reduction/dynamic/second_order_fit.h"
+#include "gyrolab/reduction/common/second_order_fit.h"
 
 namespace gyrolab::reduction::accel {
 namespace {
 
 namespace u = gyrolab::units;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kDbPerNeper = 20.0 / std::numbers::ln10;  // d(20 log10 x) = this · dx/x
 constexpr double kClipFraction = 1e-3;                     // |i| within 0.1 % of the limit: clipped
-
-double Degrees(double rad) { return rad * 180.0 / std::numbers::pi; }
 
 // 2π-unwrap `phase` to the branch nearest `previous`.
 double Unwrap(double phase, double previous) {
@@ -207,7 +205,8 @@ std::string AccelFrequencyResponseResult::Report() const {
     out += fmt::format(
         "  {:>10.5g}  {:>10.4g}  {:>10.5f}  {:>9.2g}  {:>9.4f}  {:>10.4f}  {:>9.2g}  {:>9.4f}\n",
         p.frequency_hz, p.input_amplitude / u::g0.si(), p.gain_db, p.gain_db_sigma, p.model_db,
-        Degrees(p.phase_rad), Degrees(p.phase_sigma), Degrees(p.model_phase_rad));
+        units::DegreesFromRadians(p.phase_rad), units::DegreesFromRadians(p.phase_sigma),
+        units::DegreesFromRadians(p.model_phase_rad));
   }
   out += fmt::format("χ² = {:.4g} with {} degrees of freedom\n", chi_square, degrees_of_freedom);
   out += QualityFlagText(quality_flags);

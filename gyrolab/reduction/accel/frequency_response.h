@@ -3,7 +3,7 @@
 // Response"): the shaker drives a sine along IA at each test frequency (one segment each, in
 // increasing frequency); the shaker's reference accelerometer gives the input a(t), the
 // voltage across the readout resistor (the feedback current i(t)) the output. Derivation and
-// example: docs/accelerometer-dynamic-tests.md ("Frequency response").
+// example: docs/accelerometer/accelerometer-dynamic-tests.md ("Frequency response").
 //
 // Per segment k (sine_segment.h): R_k = I_k/A_k (A per m/s²) and
 //   gain_dB_k = 20 log10(|R_k| / S)           (handbook: db = 20 log10 output/input, with the
@@ -35,7 +35,7 @@
 
 #include "gyrolab/core/figure.h"
 #include "gyrolab/records/test_record.h"
-#include "gyrolab/reduction/estimate.h"
+#include "gyrolab/reduction/common/estimate.h"
 
 namespace gyrolab::reduction::accel {
 

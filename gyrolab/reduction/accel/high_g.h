@@ -1,7 +1,7 @@
 #pragma once
 // High-g tests (handbook p. 61, "Linearities to High g Inputs"): the precision centrifuge and
 // the added-weight test, reduced by the eq 101 fit (model_fit.h) over inputs beyond 1 g.
-// Derivation: docs/accelerometer-linearity.md ("High g").
+// Derivation: docs/accelerometer/accelerometer-linearity.md ("High g").
 //
 // Centrifuge at rate ω, radius r, IA in the arm's radial plane: the case sees
 //   f_c = ω² r u_c + g v_c        u_c: the direction towards the spin axis, v_c: Up, in case

@@ -9,21 +9,19 @@
 #include <fmt/format.h>
 #include <Eigen/Core>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/reduction/accel/model_fit.h"
-#include "gyrolab/reduction/six_position_rate.h"
+#include "gyrolab/reduction/gyro/six_position_rate.h"
 
 namespace gyrolab::reduction::accel {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPi = std::numbers::pi;
 // Two dial angles closer than this (modulo 2π) are the same angle.
 constexpr double kSameAngle = 1e-6;
 
-double Deg(double rad) { return rad * 180.0 / kPi; }
 double Ug(double mps2) { return mps2 / units::ug.si(); }
 double Arcsec(double rad) { return (rad * units::rad).in(units::arcsec); }
 
@@ -69,7 +67,8 @@ LinearityResult ReduceIndependent(const std::vector<TiltPoint>& points, double g
         throw InputError(fmt::format(
             "tilt points {} ({}) and {} ({}) are both at dial angle {:.6g} deg: each angle "
             "must be measured once (average repeated readings into one position)",
-            a + 1, points[a].label, b + 1, points[b].label, Deg(points[a].angle_rad)));
+            a + 1, points[a].label, b + 1, points[b].label,
+            units::DegreesFromRadians(points[a].angle_rad)));
       }
     }
   }
@@ -301,7 +300,7 @@ std::vector<TiltPoint> TiltPointsFromRecord(const records::TestRecord& record,
       throw InputError(fmt::format(
           "{}: the dial angle changes within the segment ({:.6g} to {:.6g} deg): give each "
           "dial angle its own position number",
-          where, Deg(lo), Deg(hi)));
+          where, units::DegreesFromRadians(lo), units::DegreesFromRadians(hi)));
     }
     const double a = sum / static_cast<double>(s.end - s.begin);
     span_lo = std::min(span_lo, a);
@@ -310,7 +309,7 @@ std::vector<TiltPoint> TiltPointsFromRecord(const records::TestRecord& record,
       if (SameAngle(prev.angle_rad, a)) {
         throw InputError(
             fmt::format("{}: dial angle {:.6g} deg duplicates {}: each angle must be measured once",
-                        where, Deg(a), prev.label));
+                        where, units::DegreesFromRadians(a), prev.label));
       }
     }
     for (std::size_t i = s.begin; i < s.end && options.current_limit_A > 0; ++i) {
@@ -327,14 +326,14 @@ std::vector<TiltPoint> TiltPointsFromRecord(const records::TestRecord& record,
     p.angle_rad = a;
     p.current_A = m.mean_current_A;
     p.uncertainty_A = std::isfinite(m.uncertainty_A) ? m.uncertainty_A : 0.0;
-    p.label = fmt::format("position {} ({:.6g} deg)", s.position, Deg(a));
+    p.label = fmt::format("position {} ({:.6g} deg)", s.position, units::DegreesFromRadians(a));
     points.push_back(p);
   }
   if (points.size() >= 4 && span_hi - span_lo < 10.0 * kPi / 180.0) {
     throw InputError(fmt::format(
         "{}: the dial angles span only {:.4g} deg although the column declares degrees: are "
         "they radians? write them in degrees in readout_head_angle_deg",
-        src, Deg(span_hi - span_lo)));
+        src, units::DegreesFromRadians(span_hi - span_lo)));
   }
   return points;
 }
@@ -353,11 +352,11 @@ Figures LinearityResult::ToFigures() const {
   f.push_back({"linearity_form_a", Ug(max_form_a.value), "ug", Ug(max_form_a.uncertainty),
                std::nullopt,
                fmt::format("largest error corrected for B1 and axis error (at {:.6g} deg)",
-                           Deg(max_form_a_angle))});
+                           units::DegreesFromRadians(max_form_a_angle))});
   f.push_back({"linearity_form_b", Ug(max_form_b.value), "ug", Ug(max_form_b.uncertainty),
                std::nullopt,
                fmt::format("largest error from the line through 0 and +-1 g (at {:.6g} deg)",
-                           Deg(max_form_b_angle))});
+                           units::DegreesFromRadians(max_form_b_angle))});
   f.push_back({"linearity_best_line", Ug(max_best_line), "ug", kNaN, std::nullopt,
                "largest deviation from the best straight line through all points"});
   if (two_cycle) {
@@ -388,8 +387,9 @@ std::string LinearityResult::Report() const {
                      "sigma_%", "form_a_ug", "form_b_ug", "line_ug");
   for (const LinearityPoint& p : points) {
     out += fmt::format("  {:>10.6g}  {:>12.7g}  {:>9.4g}  {:>12.4g}  {:>12.4g}  {:>12.4g}\n",
-                       Deg(p.angle_rad), p.current_A / units::mA.si(), p.percent_of_g,
-                       Ug(p.form_a.value), Ug(p.form_b.value), Ug(p.best_line_residual));
+                       units::DegreesFromRadians(p.angle_rad), p.current_A / units::mA.si(),
+                       p.percent_of_g, Ug(p.form_a.value), Ug(p.form_b.value),
+                       Ug(p.best_line_residual));
   }
   out += QualityFlagText(quality_flags);
   return out;

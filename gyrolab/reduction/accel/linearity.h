@@ -1,6 +1,6 @@
 #pragma once
 // Linearity of an accelerometer from a multi-point tilt test on a dividing head (handbook
-// pp. 60-61). Derivation: docs/accelerometer-linearity.md.
+// pp. 60-61). Derivation: docs/accelerometer/accelerometer-linearity.md.
 //
 // Points k: dial angle α_k (α = 0: mounting pads vertical, IA horizontal, zero g; α = 90°: IA
 // up, +1 g) and the force-coil current I_k. The tilt model (p. 56, with eq 101's terms)
@@ -40,7 +40,7 @@
 
 #include "gyrolab/core/figure.h"
 #include "gyrolab/records/test_record.h"
-#include "gyrolab/reduction/estimate.h"
+#include "gyrolab/reduction/common/estimate.h"
 
 namespace gyrolab::reduction::accel {
 

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <Eigen/QR>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
@@ -16,7 +17,6 @@
 namespace gyrolab::reduction::accel {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Rank threshold of the column-pivoted QR on unit-norm columns: a pivot below 1e-9 of the
 // largest means the column is a combination of the others to 9 digits (not determined).
 constexpr double kRankThreshold = 1e-9;

@@ -1,6 +1,6 @@
 #pragma once
 // Least-squares fit of the accelerometer model equation (handbook eq 101, p. 54) over N
-// positions. Derivation: docs/accelerometer-linearity.md ("Model-equation fit").
+// positions. Derivation: docs/accelerometer/accelerometer-linearity.md ("Model-equation fit").
 //
 // Eq 101 in acceleration form, case axes IA, PA, HA (A_i, A_j, A_k the specific-force
 // components, m/s²): the indicated acceleration is
@@ -23,7 +23,7 @@
 #include <Eigen/Core>
 
 #include "gyrolab/core/figure.h"
-#include "gyrolab/reduction/estimate.h"
+#include "gyrolab/reduction/common/estimate.h"
 
 namespace gyrolab::reduction::accel {
 

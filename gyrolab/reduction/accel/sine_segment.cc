@@ -6,7 +6,7 @@
 #include <span>
 
 #include "gyrolab/core/error.h"
-#include "gyrolab/reduction/dynamic/sine_fit.h"
+#include "gyrolab/reduction/common/sine_fit.h"
 
 namespace gyrolab::reduction::accel {
 

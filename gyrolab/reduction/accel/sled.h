@@ -2,7 +2,7 @@
 // Sled-test reduction (handbook p. 54-55 and eq 101): the telemetered velocity of an integrating
 // accelerometer riding the sled (IA along the track) against the velocity measuring system's
 // station passage times separates the error coefficients K0, ΔK1, K2, K3 by least squares.
-// Derivation: docs/accelerometer-sled-test.md.
+// Derivation: docs/accelerometer/accelerometer-sled-test.md.
 //
 // Model. Along IA the accelerometer integrates a_ind = f + δa(f), δa(f) = K0 + ΔK1·f + K2·f² +
 // K3·f³ (eq 101's ΔV rate), f = a_track·cos θ + g·sin θ for IA pitched θ above the track. The
@@ -40,7 +40,7 @@
 #include <Eigen/Core>
 
 #include "gyrolab/core/figure.h"
-#include "gyrolab/reduction/estimate.h"
+#include "gyrolab/reduction/common/estimate.h"
 
 namespace gyrolab::reduction {
 
@@ -105,7 +105,7 @@ struct SledReduction {
 //   c0 = M0 sin φ + N0 cos φ,  c1 = M1 sin φ + N1 cos φ,
 // a polynomial in f the K's absorb exactly:
 //   K0' = K0 − c0·g/cos θ,  ΔK1' = ΔK1 + c0·tan θ − c1·g/cos θ,  K2' = K2 + c1·tan θ,  K3' = K3.
-// (docs/accelerometer-sled-test.md, "Cross-axis terms").
+// (docs/accelerometer/accelerometer-sled-test.md, "Cross-axis terms").
 struct SledCrossAxisTerms {
   double m0 = 0.0, m1 = 0.0;  // along PA: dimensionless, s²/m
   double n0 = 0.0, n1 = 0.0;  // along HA: dimensionless, s²/m

@@ -9,8 +9,8 @@
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
-#include "gyrolab/reduction/estimate.h"
-#include "gyrolab/reduction/six_position_rate.h"
+#include "gyrolab/reduction/common/estimate.h"
+#include "gyrolab/reduction/gyro/six_position_rate.h"
 
 namespace gyrolab::reduction::accel {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Threshold and sensitivity by the loaded-beam method (handbook p. 62), with the IEEE 50 %
-// rule used for gyros in reduction/rate_table.h.
+// rule used for gyros in reduction/gyro/rate_table.h.
 //
 // The beam is loaded in a sequence of positions k = 0..N with known inputs A_k along IA (from
 // the beam's end slope: lab::LoadedBeamParameters::InputIncrement) and mean currents I_k.
@@ -22,7 +22,7 @@
 
 #include "gyrolab/core/figure.h"
 #include "gyrolab/records/test_record.h"
-#include "gyrolab/reduction/estimate.h"
+#include "gyrolab/reduction/common/estimate.h"
 
 namespace gyrolab::reduction::accel {
 

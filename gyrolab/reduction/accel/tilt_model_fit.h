@@ -1,6 +1,7 @@
 #pragma once
 // The eq 101 fit (model_fit.h) over the positions of a multi-point tilt on a dividing head,
-// with an honest covariance (docs/accelerometer-linearity.md, "Uncertainty of the fit").
+// with an honest covariance (docs/accelerometer/accelerometer-linearity.md, "Uncertainty of the
+// fit").
 //
 // Positions: dial angle α_k, tilt about HA f_c = g (sin α, cos α, 0) (terms K0..K3, M0, M1) or
 // about PA f_c = g (sin α, 0, cos α) (K0..K3, N0, N1).

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/linear_systems.h"
@@ -13,7 +14,6 @@
 namespace gyrolab::reduction::accel {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 // Half-cycle extrema smaller than this fraction of the applied input are not used for ζ, ω_n
 // (nor are those within 3σ_y of the noise): a 0.1 % swing is below what a recorder resolves.
 constexpr double kMinExtremum = 1e-3;

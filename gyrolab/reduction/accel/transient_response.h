@@ -2,7 +2,8 @@
 // Transient-response test of an accelerometer (Kearfott 1967, p. 63): the feedback current
 // recorded at a high rate through a step — the pendulum released from its stop by removing
 // an electrical restraint torque, or a plain step of acceleration — reduced to the
-// handbook's figures. Derivation and example: docs/accelerometer-transient-response.md.
+// handbook's figures. Derivation and example:
+// docs/accelerometer/accelerometer-transient-response.md.
 //
 // Release instants. The input channel u (the restraint torque, or the applied acceleration
 // along IA) has two levels: a = u at the first sample and b, the sample farthest from a. A
@@ -44,7 +45,7 @@
 
 #include "gyrolab/core/figure.h"
 #include "gyrolab/records/test_record.h"
-#include "gyrolab/reduction/estimate.h"
+#include "gyrolab/reduction/common/estimate.h"
 
 namespace gyrolab::reduction::accel {
 

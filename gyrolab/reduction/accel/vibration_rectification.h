@@ -34,7 +34,7 @@
 
 #include "gyrolab/core/figure.h"
 #include "gyrolab/records/test_record.h"
-#include "gyrolab/reduction/estimate.h"
+#include "gyrolab/reduction/common/estimate.h"
 
 namespace gyrolab::reduction::accel {
 

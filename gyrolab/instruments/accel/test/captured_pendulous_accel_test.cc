@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/blocks/basic.h"
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/instruments/accel/model_equation_accel.h"
@@ -20,7 +21,6 @@ namespace gyrolab::instruments {
 namespace {
 namespace u = gyrolab::units;
 const double g = u::g0.si();
-constexpr double kPi = std::numbers::pi;
 
 PendulousAccelParameters Quiet(PendulousAccelParameters p) {
   p.velocity_random_walk = p.markov_sigma = 0.0;

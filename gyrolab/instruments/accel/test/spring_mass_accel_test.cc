@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/blocks/basic.h"
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/sim/simulator.h"
@@ -17,7 +18,6 @@ namespace gyrolab::instruments {
 namespace {
 namespace u = gyrolab::units;
 const double g = u::g0.si();
-constexpr double kPi = std::numbers::pi;
 
 std::shared_ptr<const sim::Diagram> Driven(const SpringMassAccelParameters& p,
                                            blocks::TimeFunction::Function f) {

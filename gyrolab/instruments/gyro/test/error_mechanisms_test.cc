@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/blocks/basic.h"
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/instruments/gyro/float_dynamics.h"
 #include "gyrolab/instruments/gyro/model_equation.h"
@@ -19,7 +20,6 @@
 namespace gyrolab::instruments {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kG = 9.80665;
 constexpr double kDegPerH = kPi / 180.0 / 3600.0;
 

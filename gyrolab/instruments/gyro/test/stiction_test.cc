@@ -1,5 +1,5 @@
-// Pivot stiction of the floated gyro (docs/models/floated-gyro.md): the elasto-plastic torque,
-// the quasi-static play operator, and the captured loop holding or following rate steps.
+// Pivot stiction of the floated gyro (docs/reference/models/floated-gyro.md): the elasto-plastic
+// torque, the quasi-static play operator, and the captured loop holding or following rate steps.
 #include <cmath>
 #include <numbers>
 

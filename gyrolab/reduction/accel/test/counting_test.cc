@@ -8,13 +8,13 @@
 
 #include <gtest/gtest.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/earth/earth_constants.h"
 
 namespace gyrolab::reduction::accel {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kG = 9.80665;
 
 struct Truth {

@@ -11,6 +11,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/reduction/accel/test/synthetic_accel.h"
 #include "gyrolab/reduction/accel/tilt_model_fit.h"
@@ -25,7 +26,6 @@ using testing::TiltPoints;
 using testing::TypicalAccelerometer;
 
 constexpr double kG = 9.80231;
-constexpr double kPi = std::numbers::pi;
 
 TEST(AccelLinearity, CardinalFiguresAndFormsMatchTheClosedForms) {
   const Coefficients c = TypicalAccelerometer();

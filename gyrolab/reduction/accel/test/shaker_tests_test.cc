@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/second_order.h"
 #include "gyrolab/core/units.h"
@@ -19,7 +20,6 @@
 namespace gyrolab::reduction::accel {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 const double kG = units::g0.si();
 constexpr double kScale = 1.5e-3 / 9.80665;  // S, A per m/s² (1.5 mA/g)
 constexpr double kWn = kTwoPi * 500.0, kZeta = 0.3;

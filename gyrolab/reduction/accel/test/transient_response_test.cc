@@ -10,12 +10,12 @@
 
 #include <gtest/gtest.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
 
 namespace gyrolab::reduction::accel {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 const double kWn = 2 * kPi * 500.0;  // rad/s
 constexpr double kZeta = 0.25;
 constexpr double kDt = 1e-5;        // 100 kHz

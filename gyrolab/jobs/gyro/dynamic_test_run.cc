@@ -1,0 +1,63 @@
+#include "gyrolab/jobs/gyro/dynamic_test_run.h"
+
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "gyrolab/core/units.h"
+#include "gyrolab/jobs/gyro/dynamic_test_job.h"
+
+namespace gyrolab::jobs {
+namespace {
+
+namespace u = gyrolab::units;
+
+JobOutput Common(const DynamicTestScenario& s, records::TestRecord record) {
+  JobOutput out;
+  out.name = s.name;
+  out.procedure = s.procedure;
+  out.seed = s.seed;
+  out.summary = fmt::format(
+      "{}: f_n {:.4g} Hz, zeta {:.3g}, latitude {:.4f}°, seed {}, {} samples in {} segments",
+      s.gyro.name, s.gyro.NaturalFrequency() / (2 * std::numbers::pi), s.gyro.DampingRatio(),
+      (s.table.site.latitude_rad * u::rad).in(u::deg), s.seed, record.time_s.size(),
+      record.segments.size());
+  out.record = std::move(record);
+  return out;
+}
+
+}  // namespace
+
+JobOutput RunFrequencyResponseScenario(std::string_view text, const std::string& source,
+                                       std::optional<std::uint64_t> seed) {
+  DynamicTestScenario s = ParseDynamicTestScenario(text, source, "frequency-response");
+  if (seed) s.seed = *seed;
+  FrequencyResponseJobResult r = RunFrequencyResponseJob(s);
+  JobOutput out = Common(s, std::move(r.record));
+  out.figures = std::move(r.figures);
+  out.notes = r.reduction.quality_flags;
+  nlohmann::json points = nlohmann::json::array();
+  for (const auto& p : r.reduction.points) {
+    points.push_back({{"label", p.label},
+                      {"frequency_hz", p.frequency_hz},
+                      {"gain_V_per_deg_per_s", p.gain / (u::V / u::deg_per_s).si()},
+                      {"phase_deg", p.phase_rad * 180 / std::numbers::pi},
+                      {"model_phase_deg", p.model_phase_rad * 180 / std::numbers::pi}});
+  }
+  out.details["frequency_points"] = points;
+  return out;
+}
+
+JobOutput RunStepResponseScenario(std::string_view text, const std::string& source,
+                                  std::optional<std::uint64_t> seed) {
+  DynamicTestScenario s = ParseDynamicTestScenario(text, source, "step-response");
+  if (seed) s.seed = *seed;
+  StepResponseJobResult r = RunStepResponseJob(s);
+  JobOutput out = Common(s, std::move(r.record));
+  out.figures = std::move(r.figures);
+  out.notes = r.reduction.quality_flags;
+  out.details["step_time_s"] = r.reduction.step_time_s;
+  return out;
+}
+
+}  // namespace gyrolab::jobs

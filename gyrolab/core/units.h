@@ -375,10 +375,13 @@ inline constexpr auto ppm_per_mA = ppm / mA;
 inline constexpr auto g_cm = gram * cm;  // pendulosity m·l
 
 // Plain-double angle conversions for messages and kernels that hold radians as double.
-// DegreesFromRadians is rad·180/π evaluated in that order, and the two factors are the
-// correctly rounded 180/π and π/180, so every caller gets the same bits it got before these
-// were shared (`.in(deg)` divides by π/180 instead, which can differ in the last bit).
+// DegreesFromRadians is rad·180/π evaluated in that order, RadiansFromDegrees is deg·π/180
+// evaluated in that order, and the two factors are the correctly rounded 180/π and π/180, so
+// every caller gets the same bits it got before these were shared. The orders differ in the
+// last bit: 3·π/180 ≠ 3·(π/180) (what `3.0 * deg` gives), 30·180/π ≠ 30·(180/π), and `.in(deg)`
+// divides by π/180. Choose the one the code had; new code may use any of them.
 constexpr double DegreesFromRadians(double radians) { return radians * 180.0 / std::numbers::pi; }
+constexpr double RadiansFromDegrees(double degrees) { return degrees * std::numbers::pi / 180.0; }
 inline constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 inline constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
 // A rate held as a plain double in rad/s, in °/h.

@@ -427,6 +427,23 @@ TEST(Units, DefaultQuantityIsZeroAndFromSiRoundTrips) {
   EXPECT_EQ(AngularRate::FromSi(7.292115e-5).in(rad_per_s), 7.292115e-5);
 }
 
+TEST(Units, PlainDegreeHelpersKeepTheirEvaluationOrderBitForBit) {
+  // The helpers exist so that code that wrote x·180/π or d·π/180 by hand keeps its bits.
+  volatile double three = 3.0, thirty = 30.0;  // defeat constant folding
+  EXPECT_EQ(DegreesFromRadians(thirty), thirty * 180.0 / std::numbers::pi);
+  EXPECT_EQ(RadiansFromDegrees(three), three * std::numbers::pi / 180.0);
+  EXPECT_EQ(kDegreesPerRadian, 180.0 / std::numbers::pi);
+  EXPECT_EQ(kRadiansPerDegree, std::numbers::pi / 180.0);
+  EXPECT_EQ(kRadiansPerDegree, deg.si());
+  // The other orders differ in the last bit for these inputs, so the choice matters.
+  EXPECT_NE(RadiansFromDegrees(three), (three * deg).si());
+  EXPECT_NE(DegreesFromRadians(thirty), thirty * kDegreesPerRadian);
+  EXPECT_NE(DegreesFromRadians(thirty), (thirty * rad).in(deg));
+  // ... by one ulp at most.
+  EXPECT_TRUE(NearRel(RadiansFromDegrees(three), (three * deg).si(), kEps));
+  EXPECT_TRUE(NearRel(DegreesFromRadians(thirty), (thirty * rad).in(deg), kEps));
+}
+
 TEST(Units, SqrtHalvesExponentsAndAgreesWithStdSqrtAtRunTime) {
   // Run time: std::sqrt, correctly rounded.
   volatile double x = 2.0;  // defeat constant folding

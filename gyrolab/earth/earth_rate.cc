@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gyrolab/core/contracts.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_constants.h"
 
 namespace gyrolab::earth {
@@ -16,7 +17,7 @@ void CheckLatitude(const char* function, double latitude_rad) {
   if (std::isfinite(latitude_rad) && std::fabs(latitude_rad) <= std::numbers::pi / 2) return;
   std::ostringstream value;
   value.precision(10);
-  value << latitude_rad * (180.0 / std::numbers::pi);
+  value << latitude_rad * units::kDegreesPerRadian;
   Require(false, std::string(function) + ": latitude = " + value.str() + " deg",
           "must be within [-90, 90] deg");
 }

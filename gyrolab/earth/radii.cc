@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gyrolab/core/contracts.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_constants.h"
 
 namespace gyrolab::earth {
@@ -19,7 +20,7 @@ RadiiOfCurvature RadiiAt(double latitude_rad) {
   if (!(std::isfinite(latitude_rad) && std::fabs(latitude_rad) <= std::numbers::pi / 2)) {
     std::ostringstream value;
     value.precision(10);
-    value << latitude_rad * (180.0 / std::numbers::pi);
+    value << latitude_rad * units::kDegreesPerRadian;
     Require(false, "RadiiAt: latitude = " + value.str() + " deg", "must be within [-90, 90] deg");
   }
   const double a = kWgs84SemiMajorAxis;

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -10,6 +9,7 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/random.h"
 #include "gyrolab/core/time.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_rate.h"
 
 namespace gyrolab::lab {
@@ -27,7 +27,7 @@ void SledParameters::Validate() const {
   }
   if (!std::isfinite(case_roll)) throw ParameterError("sled case_roll: must be finite");
   if (phases.empty()) throw ParameterError("sled: the profile needs at least one phase");
-  if (!(std::fabs(ia_pitch) <= 10.0 * std::numbers::pi / 180.0)) {
+  if (!(std::fabs(ia_pitch) <= units::RadiansFromDegrees(10.0))) {
     throw ParameterError("sled ia_pitch: must be within ±10 degrees");
   }
   double v = 0.0;
@@ -52,7 +52,7 @@ void SledParameters::Validate() const {
 }
 
 SledParameters TypicalSledRun() {
-  constexpr double g = 9.80665;
+  constexpr double g = units::g0.si();
   SledParameters p;
   // Velocities: 80 g·s after the first thrust, 70 after the coast, 30 after the brake, 90 after
   // the second thrust, 77.5 after the coast, 0 after the final brake (38.75 s at −2 g).

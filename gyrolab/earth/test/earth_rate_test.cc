@@ -11,14 +11,15 @@
 #include <GeographicLib/NormalGravity.hpp>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_constants.h"
 
 namespace gyrolab::earth {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr double kRadPerDeg = units::kRadiansPerDegree;
 // (rad/s) → (°/h): 180/π degrees per radian, 3600 s per hour.
-constexpr double kDegPerHourPerRadPerS = 180.0 / std::numbers::pi * 3600.0;
+constexpr double kDegPerHourPerRadPerS = units::kDegreesPerRadian * units::hour.si();
 
 TEST(EarthRate, IsTheHandbooksSiderealRate15Point0411DegreesPerHour) {
   // Handbook: 15.0411 °/h, printed to 1e-4 (±5e-5 °/h). 7.292115e-5 rad/s = 15.041067 °/h.

@@ -8,12 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_constants.h"
 
 namespace gyrolab::earth {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr double kRadPerDeg = units::kRadiansPerDegree;
 
 // Somigliana's closed form with the WGS84 constants of TR8350.2 eq 4-1 and table 3.4.
 double Somigliana(double latitude_rad) {

@@ -8,12 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_constants.h"
 
 namespace gyrolab::earth {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr double kRadPerDeg = units::kRadiansPerDegree;
 
 // WGS84 defining values written out, independent of GeographicLib.
 constexpr double kA = 6378137.0;            // m

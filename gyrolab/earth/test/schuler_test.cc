@@ -7,13 +7,14 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/gravity.h"
 #include "gyrolab/earth/radii.h"
 
 namespace gyrolab::earth {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr double kRadPerDeg = units::kRadiansPerDegree;
 
 TEST(SchulerPeriod, IsTheHandbooks84Point4MinutesAtSeaLevelAtEveryLatitude) {
   // The handbook's 84.4 min is a spherical-earth figure to 3 digits (±0.05 min); on the

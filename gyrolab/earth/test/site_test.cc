@@ -8,12 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/gravity.h"
 
 namespace gyrolab::earth {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr double kRadPerDeg = units::kRadiansPerDegree;
 
 // The ParameterError message thrown by `site.Validate()`, or "" when it does not throw.
 std::string ValidationMessage(const Site& site) {

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "gyrolab/core/contracts.h"
+#include "gyrolab/core/units.h"
 
 namespace gyrolab::instruments {
 namespace {
@@ -99,7 +100,7 @@ void DriftFaultsBlock::DiscreteUpdate(const sim::BlockContext& c, std::span<doub
   const double u = random->Uniform();
   const double z = random->Gaussian();
   double left = x[kFrictionLeft] - dt, value = x[kFrictionValue], hold = x[kFrictionHold] - dt;
-  if (left <= 0 && fr.rate_per_hour > 0 && u < fr.rate_per_hour * dt / 3600.0) {
+  if (left <= 0 && fr.rate_per_hour > 0 && u < fr.rate_per_hour * dt / units::hour.si()) {
     left = fr.duration_s;
     hold = 0.0;
   }

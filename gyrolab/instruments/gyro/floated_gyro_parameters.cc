@@ -4,6 +4,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/units.h"
 
@@ -26,9 +27,11 @@ void RequireFinite(double v, const std::string& field, const char* unit, bool po
 
 }  // namespace
 
-double SpinMotor::SpeedRpm() const { return 2.0 * phases / poles * excitation_hz * 60.0; }
+double SpinMotor::SpeedRpm() const {
+  return 2.0 * phases / poles * excitation_hz * units::min.si();
+}
 
-double SpinMotor::SpinRate() const { return SpeedRpm() * 2.0 * std::numbers::pi / 60.0; }
+double SpinMotor::SpinRate() const { return SpeedRpm() * kTwoPi / units::min.si(); }
 
 double SpinMotor::AngularMomentum() const { return wheel_inertia_kg_m2 * SpinRate(); }
 

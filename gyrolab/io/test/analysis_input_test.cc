@@ -2,11 +2,11 @@
 
 #include <cmath>
 #include <cstdint>
-#include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/reduction/series/allan/deviations.h"
 
 namespace gyrolab::io {
@@ -19,7 +19,7 @@ Series Of(std::vector<double> v) {
   return s;
 }
 
-constexpr double kDegPerH = std::numbers::pi / 180.0 / 3600.0;  // closed form of 1 °/h
+constexpr double kDegPerH = units::deg_per_h.si();  // (π/180)/3600: 1 °/h in rad/s
 
 TEST(AnalysisInput, RateIntegratesToPhaseWithOneMoreSample) {
   const auto in = PrepareAnalysisInput(Of({1.0, 2.0, 3.0}), DataKind::kRate, "deg/h", 10.0);
@@ -34,7 +34,7 @@ TEST(AnalysisInput, RateIntegratesToPhaseWithOneMoreSample) {
 TEST(AnalysisInput, AnglesDifferentiateAndIncrementsAccumulate) {
   const auto angle = PrepareAnalysisInput(Of({0.0, 1.0, 3.0}), DataKind::kAngle, "arcsec", 1.0);
   ASSERT_EQ(angle.rate.size(), 2u);
-  EXPECT_NEAR(angle.rate[1], 2.0 * std::numbers::pi / 180.0 / 3600.0, 1e-20);  // 2″/s
+  EXPECT_NEAR(angle.rate[1], (2.0 * units::arcsec / units::s).si(), 1e-20);  // 2″/s
   EXPECT_EQ(angle.output_unit.name, "deg/h");
   const auto inc = PrepareAnalysisInput(Of({1.0, 1.0}), DataKind::kIncrement, "rad", 100.0);
   EXPECT_DOUBLE_EQ(inc.rate[0], 100.0);  // 1 rad per 10 ms

@@ -2,12 +2,12 @@
 #include "gyrolab/lab/oscillating_table.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
 #include "gyrolab/core/constants.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_constants.h"
 #include "gyrolab/earth/earth_rate.h"
 #include "gyrolab/sim/simulator.h"
@@ -33,7 +33,7 @@ Eigen::Vector3d Vec(std::span<const double> v) { return {v[0], v[1], v[2]}; }
 TEST(OscillatingTable, SinusoidAboutIaPlusEarthRateThroughTheAttitude) {
   OscillatingTableParameters p;
   p.site = earth::Site::AtDegrees(40.88);
-  const double lat = 40.88 * kPi / 180.0;
+  const double lat = units::RadiansFromDegrees(40.88);
   sim::Simulator s = Table(p);
   const double a = 0.01, f = 7.0, w = 2 * kPi * f;
   s.context().FixInput("amplitude", Eigen::VectorXd::Constant(1, a));

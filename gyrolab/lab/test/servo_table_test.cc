@@ -1,11 +1,11 @@
 #include "gyrolab/lab/servo_table.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "gyrolab/blocks/basic.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_constants.h"
 #include "gyrolab/lab/test_stand.h"
 #include "gyrolab/sim/simulator.h"
@@ -50,7 +50,7 @@ TEST(ServoTable, PiServoTurnsTheTableAsTheClosedForm) {
   EXPECT_NEAR(sim.Evaluate("table.table_rate")[0], rate, 1e-14);
   // IA up: the table axis is vertical, so IA senses ω_e sin λ plus the table rate and the
   // specific force stays along +IA whatever the table angle.
-  const double lat = kLatitudeDeg * std::numbers::pi / 180.0;
+  const double lat = units::RadiansFromDegrees(kLatitudeDeg);
   const auto w = sim.Evaluate("table.w_ib_c");
   const auto f = sim.Evaluate("table.f_ib_c");
   EXPECT_NEAR(w[0], earth::kEarthRate * std::sin(lat) + rate, 1e-15);
@@ -76,7 +76,7 @@ TEST(ServoTable, HorizontalAxisTurnsGravityThroughSpinAndOutputAxes) {
   EXPECT_NEAR(f[0], 0.0, 1e-12);
   EXPECT_NEAR(f[1], g * std::sin(phi), 1e-12);
   EXPECT_NEAR(f[2], g * std::cos(phi), 1e-12);
-  const double lat = kLatitudeDeg * std::numbers::pi / 180.0;
+  const double lat = units::RadiansFromDegrees(kLatitudeDeg);
   EXPECT_NEAR(sim.Evaluate("table.w_ib_c")[0],
               earth::kEarthRate * std::cos(lat) + sim.Evaluate("table.table_rate")[0], 1e-15);
 }

@@ -3,12 +3,12 @@
 #include "gyrolab/lab/shaker.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_constants.h"
 #include "gyrolab/lab/test_stand.h"
 #include "gyrolab/sim/simulator.h"
@@ -16,11 +16,11 @@
 namespace gyrolab::lab {
 namespace {
 
-constexpr double kG0 = 9.80665;
+constexpr double kG0 = units::g0.si();
 
 TEST(VibrationProfile, SineAlongAnInclinedDirection) {
   VibrationProfileParameters p;
-  const double theta = 30 * kPi / 180;
+  const double theta = units::RadiansFromDegrees(30);
   p.direction = {std::sin(theta), 0.0, std::cos(theta)};
   p.sine_amplitude = 5 * kG0;
   p.sine_frequency_hz = 100;
@@ -92,7 +92,7 @@ TEST(Shaker, AtRestFeedsWhatTheTestStandFeeds) {
   sim.context().FixInput("attitude", TestStand::AttitudeCommand(up, north));
   const auto w = sim.Evaluate("shaker.w_ib_c");
   const auto f = sim.Evaluate("shaker.f_ib_c");
-  const double lat = 40.88 * kPi / 180;
+  const double lat = units::RadiansFromDegrees(40.88);
   EXPECT_NEAR(w[0], earth::kEarthRate * std::sin(lat), 1e-18);
   EXPECT_NEAR(w[1], earth::kEarthRate * std::cos(lat), 1e-18);
   EXPECT_NEAR(f[0], site.LocalGravity(), 1e-12);

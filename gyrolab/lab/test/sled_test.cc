@@ -3,17 +3,17 @@
 #include "gyrolab/lab/sled.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/sim/simulator.h"
 
 namespace gyrolab::lab {
 namespace {
 
-constexpr double kG = 9.80665;
+constexpr double kG = units::g0.si();
 
 TEST(SledProfile, TypicalRunLastsTenMinutesAndEndsAtRest) {
   const SledProfile p(TypicalSledRun());
@@ -52,7 +52,7 @@ TEST(Vms, StationsArePassedInOrderAtTheirTimes) {
 TEST(Sled, SpecificForceAlongIaIncludesGravityPerMounting) {
   SledParameters sp;
   sp.phases = {MakeSledPhase(1.0, 20.0), MakeSledPhase(1.0, -15.0)};
-  sp.ia_pitch = 2.0 * std::numbers::pi / 180.0;
+  sp.ia_pitch = units::RadiansFromDegrees(2.0);
   earth::Site site = earth::Site::AtDegrees(35.0);
   site.azimuth_rad = 0.3;
   auto sled = std::make_shared<Sled>("sled", site, sp);

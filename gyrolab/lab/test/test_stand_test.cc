@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/blocks/basic.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_constants.h"
 #include "gyrolab/sim/simulator.h"
 
@@ -31,7 +32,7 @@ Outputs StandOutputs(const TestStandParameters& p, const Eigen::Vector3d& ia,
 TEST(TestStand, FeedsEarthRateAndGravityResolvedInCaseAxes) {
   TestStandParameters p;
   p.site = earth::Site::AtDegrees(40.88);
-  const double lat = 40.88 * std::numbers::pi / 180.0;
+  const double lat = units::RadiansFromDegrees(40.88);
   const double g = p.site.LocalGravity();
   const Eigen::Vector3d N(1, 0, 0), Up(0, 0, -1), W(0, -1, 0);
   // Position 3 of the six-position test: OA N, IA Up, SA W. IA senses ω_e sin λ (handbook

@@ -1,11 +1,11 @@
 #include "gyrolab/lab/tumble_table.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/constants.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_constants.h"
 #include "gyrolab/sim/simulator.h"
 
@@ -41,7 +41,7 @@ Outputs AtAngle(const TumbleTableParameters& p, double theta, double rate = 0.0)
 
 TumbleTableParameters Table(TumbleAxis axis, double latitude_deg) {
   TumbleTableParameters p;
-  p.site.latitude_rad = latitude_deg * kPi / 180.0;
+  p.site.latitude_rad = units::RadiansFromDegrees(latitude_deg);
   p.axis = axis;
   return p;
 }

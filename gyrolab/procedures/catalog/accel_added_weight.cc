@@ -1,11 +1,11 @@
 #include "gyrolab/procedures/catalog/accel_added_weight.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 
 #include "gyrolab/core/contracts.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/lab/added_weight.h"
 #include "gyrolab/procedures/catalog/accel_linearity.h"
 
@@ -33,7 +33,7 @@ Procedure AccelAddedWeightTest(const AccelAddedWeightOptions& options) {
     for (double n : options.load_factors) {
       ++position;
       const std::string label = fmt::format("position {}: dial {:g} deg, load factor {:g}",
-                                            position, a * 180.0 / std::numbers::pi, n);
+                                            position, units::DegreesFromRadians(a), n);
       p.steps.push_back({label, position, Command{lab::AddedWeightRig::kDialAngle, {a}}});
       p.steps.push_back({label, position, Command{lab::AddedWeightRig::kLoadFactor, {n}}});
       p.steps.push_back({label, position, Dwell{options.settle_s}});

@@ -7,13 +7,14 @@
 // The rig's readouts (angle → head_angle_rad, load_factor) are recorded with the current.
 #include <vector>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/procedures/procedure.h"
 
 namespace gyrolab::procedures {
 
 struct AccelAddedWeightOptions {
-  std::vector<double> load_factors{1, 2, 3, 4, 6, 8};  // n ≥ 1 (at least one)
-  std::vector<double> dial_angles_rad{1.5707963267948966, 4.71238898038469};  // IA up, down
+  std::vector<double> load_factors{1, 2, 3, 4, 6, 8};         // n ≥ 1 (at least one)
+  std::vector<double> dial_angles_rad{kPi / 2, 3 * kPi / 2};  // IA up, down
   double settle_s = 1.0;
   double record_s = 10.0;
   double sample_rate_hz = 10.0;

@@ -1,10 +1,10 @@
 #include "gyrolab/procedures/catalog/accel_centrifuge.h"
 
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include "gyrolab/core/contracts.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/procedures/catalog/accel_linearity.h"
 
 namespace gyrolab::procedures {
@@ -24,7 +24,7 @@ Procedure AccelCentrifugeTest(const AccelCentrifugeOptions& options) {
   for (double w : options.rates_rad_per_s) {
     ++position;
     const std::string label = "position " + std::to_string(position) + ": arm " +
-                              std::to_string(w * 180 / std::numbers::pi) + " deg/s";
+                              std::to_string(units::DegreesFromRadians(w)) + " deg/s";
     p.steps.push_back({label, position, Command{"rate_command", {w}}});
     p.steps.push_back({label, position, Dwell{options.settle_s}});
     p.steps.push_back({label, position, Record{options.record_s, 1.0 / options.sample_rate_hz}});

@@ -1,12 +1,12 @@
 #include "gyrolab/procedures/catalog/accel_linearity.h"
 
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include "gyrolab/core/constants.h"
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 
 namespace gyrolab::procedures {
 namespace {
@@ -45,7 +45,8 @@ void AccelLinearityOptions::Validate() const {
     for (std::size_t j = 0; j < i; ++j) {
       const double d = std::fabs(std::remainder(a[i] - a[j], 2 * kPi));
       Require(d > 1e-6, "accel-linearity angles",
-              "angle " + Number(a[i] * 180 / kPi) + " deg is given twice (modulo 360 deg)");
+              "angle " + Number(units::DegreesFromRadians(a[i])) +
+                  " deg is given twice (modulo 360 deg)");
     }
   }
 }
@@ -57,8 +58,8 @@ Procedure AccelLinearityTest(const AccelLinearityOptions& options) {
   int position = 0;
   for (double a : options.Angles()) {
     ++position;
-    const std::string label =
-        "position " + std::to_string(position) + ": dial " + Number(a * 180 / kPi) + " deg";
+    const std::string label = "position " + std::to_string(position) + ": dial " +
+                              Number(units::DegreesFromRadians(a)) + " deg";
     p.steps.push_back({label, position, Command{"dial_angle", {a}}});
     p.steps.push_back({label, position, Dwell{options.settle_s}});
     p.steps.push_back({label, position, Record{options.record_s, 1.0 / options.sample_rate_hz}});

@@ -2,12 +2,12 @@
 #include "gyrolab/procedures/catalog/accel_tilt.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 
 #include "gyrolab/core/constants.h"
 #include "gyrolab/core/contracts.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/lab/dividing_head.h"
 
 namespace gyrolab::procedures {
@@ -15,7 +15,7 @@ namespace {
 
 void AddPosition(Procedure& p, int position, double angle_rad, const DialTestOptions& o) {
   const std::string label =
-      fmt::format("position {}: dial {:g}°", position, angle_rad * 180.0 / kPi);
+      fmt::format("position {}: dial {:g}°", position, units::DegreesFromRadians(angle_rad));
   p.steps.push_back({label, position, Command{lab::DividingHead::kDialAngle, {angle_rad}}});
   p.steps.push_back({label + " settle", position, Dwell{o.settle_s}});
   p.steps.push_back({label, position, Record{o.record_s, 1.0 / o.sample_rate_hz}});

@@ -2,7 +2,6 @@
 #include "gyrolab/procedures/catalog/accel_vibration.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 
@@ -49,7 +48,7 @@ std::vector<VibrationLevel> AccelVibrationLevels(const AccelVibrationOptions& o)
   levels.push_back({"reference, vibration off", {}});
   for (double theta : o.angles_rad) {
     const Eigen::Vector3d d(std::cos(theta), std::sin(theta), 0.0);
-    const std::string what = fmt::format("Θ = {:g}°", theta * 180.0 / std::numbers::pi);
+    const std::string what = fmt::format("Θ = {:g}°", units::DegreesFromRadians(theta));
     for (double a : o.amplitudes_mps2) {
       for (double f : o.frequencies_hz) levels.push_back(Sine(what, d, a, f));
     }

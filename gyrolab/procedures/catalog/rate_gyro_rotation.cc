@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "gyrolab/core/contracts.h"
+#include "gyrolab/core/units.h"
 
 namespace gyrolab::procedures {
 
@@ -27,7 +28,7 @@ Procedure RateGyroRotationTest(const RateGyroRotationOptions& o) {
     orientation.ia_n = Eigen::Vector3d(std::cos(alpha), 0.0, -std::sin(alpha));
     orientation.oa_n = Eigen::Vector3d(0.0, 1.0, 0.0);
     const std::string label =
-        fmt::format("IA {:g}° from N toward Up, OA E", alpha * 180 / std::numbers::pi);
+        fmt::format("IA {:g}° from N toward Up, OA E", units::DegreesFromRadians(alpha));
     p.steps.push_back({label, k + 1, MoveTo{orientation}});
     p.steps.push_back({label + " settle", k + 1, Dwell{o.settle_s}});
     p.steps.push_back(

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/lab/rig.h"
 #include "gyrolab/procedures/catalog/six_position_rate.h"
 #include "gyrolab/procedures/run.h"
@@ -62,7 +63,7 @@ TEST(Run, RecordsOneSegmentPerPositionWithTheStandsEarthRate) {
   const Procedure p = SixPositionRateTest({.settle_s = 0.5, .record_s = 2, .sample_rate_hz = 10});
   const records::TestRecord record = procedures::Run(p, rig, RunOptions{});
   ASSERT_EQ(record.segments.size(), 6u);
-  const double we = 7.292115e-5, lat = 40.88 * M_PI / 180.0;
+  const double we = 7.292115e-5, lat = units::RadiansFromDegrees(40.88);
   const double expected[6] = {
       0, 0, we * std::sin(lat), -we * std::sin(lat), we * std::cos(lat), -we * std::cos(lat)};
   for (int k = 0; k < 6; ++k) {

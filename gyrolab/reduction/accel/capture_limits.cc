@@ -2,7 +2,6 @@
 #include "gyrolab/reduction/accel/capture_limits.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 
@@ -200,7 +199,7 @@ std::string CaptureLimitsResult::Report() const {
       out +=
           fmt::format("  {:>10.4g}  {:>12.5g}  {:>12.4g}  {:>10.3g}  {:>11.4g}  {}\n",
                       s.input_amplitude / u::g0.si(), s.peak_current * 1e3, s.current_offset * 1e3,
-                      s.distortion, s.peak_angle * 180 / std::numbers::pi, state);
+                      s.distortion, u::DegreesFromRadians(s.peak_angle), state);
     }
   }
   out += QualityFlagText(quality_flags);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 
@@ -66,8 +65,8 @@ HighGPoint AddedWeightPoint(double load_factor, double dial_angle_rad, double gr
   p.input_uncertainty = std::fabs(p.specific_force_c[0]) * load_factor_sigma;
   p.current_A = current_A;
   p.uncertainty_A = uncertainty_A;
-  p.label =
-      fmt::format("n = {:.6g} at {:.6g} deg", load_factor, dial_angle_rad * 180 / std::numbers::pi);
+  p.label = fmt::format("n = {:.6g} at {:.6g} deg", load_factor,
+                        units::DegreesFromRadians(dial_angle_rad));
   return p;
 }
 

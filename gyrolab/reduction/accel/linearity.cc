@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include <fmt/format.h>
 #include <Eigen/Core>
@@ -329,7 +328,7 @@ std::vector<TiltPoint> TiltPointsFromRecord(const records::TestRecord& record,
     p.label = fmt::format("position {} ({:.6g} deg)", s.position, units::DegreesFromRadians(a));
     points.push_back(p);
   }
-  if (points.size() >= 4 && span_hi - span_lo < 10.0 * kPi / 180.0) {
+  if (points.size() >= 4 && span_hi - span_lo < units::RadiansFromDegrees(10.0)) {
     throw InputError(fmt::format(
         "{}: the dial angles span only {:.4g} deg although the column declares degrees: are "
         "they radians? write them in degrees in readout_head_angle_deg",

@@ -125,7 +125,7 @@ Eigen::MatrixXd QuantisedCovarianceFactor(const SledRecord& r,
 }  // namespace
 
 void SledReductionOptions::Validate() const {
-  if (!(std::fabs(ia_pitch) <= 10.0 * std::numbers::pi / 180.0)) {
+  if (!(std::fabs(ia_pitch) <= u::RadiansFromDegrees(10.0))) {
     throw ParameterError("sled reduction ia_pitch: must be within ±10 degrees");
   }
   if (!(gravity > 0)) throw ParameterError("sled reduction gravity: must be > 0");

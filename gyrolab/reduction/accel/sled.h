@@ -40,6 +40,7 @@
 #include <Eigen/Core>
 
 #include "gyrolab/core/figure.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/reduction/common/estimate.h"
 
 namespace gyrolab::reduction {
@@ -52,13 +53,13 @@ struct SledRecord {
 };
 
 struct SledReductionOptions {
-  double ia_pitch = 0.0;                    // θ, rad
-  double gravity = 9.80665;                 // local g, m/s²
-  double timing_error_s = 0.0;              // σ_t of a station time (weights)
-  double survey_error_m = 0.0;              // σ_s of a station position (weights)
-  double velocity_quantum = 0.0;            // q of counted telemetry, m/s (0: not quantised)
-  double boost_acceleration = 3 * 9.80665;  // A, m/s²
-  double range_m = 5000 * 1852.0;           // R of the figure of merit
+  double ia_pitch = 0.0;            // θ, rad
+  double gravity = units::g0.si();  // local g, m/s² (standard g by default)
+  double timing_error_s = 0.0;      // σ_t of a station time (weights)
+  double survey_error_m = 0.0;      // σ_s of a station position (weights)
+  double velocity_quantum = 0.0;    // q of counted telemetry, m/s (0: not quantised)
+  double boost_acceleration = (3 * units::g0).si();  // A, m/s²
+  double range_m = 5000 * 1852.0;                    // R of the figure of merit
   int max_iterations = 30;
   void Validate() const;  // ParameterError naming the option
 };

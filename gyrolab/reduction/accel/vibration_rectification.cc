@@ -348,7 +348,7 @@ Figures VibrationRectificationResult::ToFigures() const {
          s.error.uncertainty / ug,
          {},
          fmt::format("induced error: {:g} g at {:g} Hz, Θ {:.1f}°", s.amplitude / u::g0.si(),
-                     s.frequency_hz, s.angle_rad * 180 / 3.14159265358979323846)});
+                     s.frequency_hz, u::DegreesFromRadians(s.angle_rad))});
   }
   if (max_segment >= 0) {
     const RectificationSegment& s = segments[static_cast<std::size_t>(max_segment)];

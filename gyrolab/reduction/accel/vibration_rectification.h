@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "gyrolab/core/figure.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/records/test_record.h"
 #include "gyrolab/reduction/common/estimate.h"
 
@@ -43,12 +44,12 @@ struct VibrationRectificationOptions {
   std::string accel_ia_channel = "table_acceleration_ia_mps2";
   std::string accel_pa_channel = "table_acceleration_pa_mps2";
   std::string accel_ha_channel = "table_acceleration_ha_mps2";
-  double off_rms = 0.01 * 9.80665;       // control rms below this, m/s²: vibration off
-  double loop_natural_frequency_hz = 0;  // f_n; 0: no separation by frequency
-  double loop_damping_ratio = 0;         // ζ (with f_n)
-  int batches = 10;                      // at most, per segment, of whole cycles (for σ)
-  double cycle_tolerance = 0.05;         // |f T − round(f T)| allowed, cycles
-  void Validate() const;                 // ParameterError naming the field
+  double off_rms = (0.01 * units::g0).si();  // control rms below this, m/s²: vibration off
+  double loop_natural_frequency_hz = 0;      // f_n; 0: no separation by frequency
+  double loop_damping_ratio = 0;             // ζ (with f_n)
+  int batches = 10;                          // at most, per segment, of whole cycles (for σ)
+  double cycle_tolerance = 0.05;             // |f T − round(f T)| allowed, cycles
+  void Validate() const;                     // ParameterError naming the field
 };
 
 enum class VibrationAxis { kOff, kInPlane, kPendulous, kHinge };

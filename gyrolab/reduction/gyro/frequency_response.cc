@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <numbers>
 
 #include <fmt/format.h>
 #include <Eigen/Dense>
@@ -149,8 +148,8 @@ std::string FrequencyResponseResult::Report() const {
   for (const FrequencyPoint& p : points) {
     out += fmt::format("  {:>10.4g}  {:>12.4g}  {:>10.5g}  {:>10.5g}  {:>10.4f}  {:>10.4f}\n",
                        p.frequency_hz, (p.input_rate_amplitude * u::rad_per_s).in(u::deg_per_s),
-                       p.gain / s_unit, p.model_gain / s_unit, p.phase_rad * 180 / std::numbers::pi,
-                       p.model_phase_rad * 180 / std::numbers::pi);
+                       p.gain / s_unit, p.model_gain / s_unit, u::DegreesFromRadians(p.phase_rad),
+                       u::DegreesFromRadians(p.model_phase_rad));
   }
   out += fmt::format("χ² = {:.4g} with {} degrees of freedom (gain in V/(deg/s))\n", chi_square,
                      degrees_of_freedom);

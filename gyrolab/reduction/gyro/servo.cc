@@ -97,8 +97,8 @@ std::vector<ServoTiming> TimeSegment(const records::TestRecord& record,
     throw ReductionError(fmt::format(
         "{}: the table turned {:.6g}° but the timing needs {} precise angles of {:.6g}° after "
         "the first mark; record longer or use a smaller precise_angle",
-        where, std::fabs(total) * 180 / std::numbers::pi, options.timings + 1,
-        alpha * 180 / std::numbers::pi));
+        where, units::DegreesFromRadians(std::fabs(total)), options.timings + 1,
+        units::DegreesFromRadians(alpha)));
   }
   // Crossing time of each mark m0..m_last: first sample at or beyond it, linear interpolation.
   std::vector<double> crossing;

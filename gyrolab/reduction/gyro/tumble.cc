@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 #include <Eigen/Dense>
@@ -199,7 +198,7 @@ TumbleResult ReduceTumbleTest(const records::TestRecord& record, const TumbleOpt
     if (s.end <= s.begin) throw InputError(PositionWhere(record, s) + " has no samples");
     thetas.push_back(Unwrapped(angle, s));
     const auto [lo, hi] = std::minmax_element(thetas.back().begin(), thetas.back().end());
-    if (*hi - *lo < 0.5 * kPi / 180.0) ++stationary;
+    if (*hi - *lo < u::RadiansFromDegrees(0.5)) ++stationary;
   }
   const int segments = static_cast<int>(record.segments.size());
   if (stationary != 0 && stationary != segments) {
@@ -227,7 +226,7 @@ TumbleResult ReduceTumbleTest(const records::TestRecord& record, const TumbleOpt
         }
       }
       const double coverage = std::fabs(span + spacing);
-      const double tolerance = 0.5 * std::fabs(spacing) + 0.1 * kPi / 180.0;
+      const double tolerance = 0.5 * std::fabs(spacing) + u::RadiansFromDegrees(0.1);
       if (std::fabs(coverage - kTwoPi) > tolerance) {
         throw InputError(fmt::format(
             "{} covers {:.2f}° of table angle; a revolution segment must cover 360° (± {:.2f}°): "

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/sim/diagram.h"
 
 namespace gyrolab::sim {
@@ -112,7 +113,7 @@ TEST(Simulator, IntegratesAConstantExactly) {
 }
 
 TEST(Simulator, Rk4OscillatorErrorScalesWithTheFourthPowerOfTheStep) {
-  const double omega = 2.0 * M_PI;
+  const double omega = kTwoPi;
   auto error = [&](TimeNs h) {
     Simulator sim(Oscillator(omega), {.step_ns = h});
     // At t = 1.25 s, a zero crossing, the phase error (global O(h⁴)) dominates; at a peak
@@ -127,7 +128,7 @@ TEST(Simulator, Rk4OscillatorErrorScalesWithTheFourthPowerOfTheStep) {
 }
 
 TEST(Simulator, DormandPrinceMeetsItsToleranceOnTheOscillator) {
-  const double omega = 2.0 * M_PI;
+  const double omega = kTwoPi;
   Simulator sim(Oscillator(omega), {.integrator = Integrator::kDormandPrince45,
                                     .step_ns = 1'000'000,
                                     .relative_tolerance = 1e-10,

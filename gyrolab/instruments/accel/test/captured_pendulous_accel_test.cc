@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <complex>
-#include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -74,7 +73,7 @@ TEST(CapturedPendulousAccel, SteadyStateIsRung1AtEveryTilt) {
     // inside its 5e-4 g threshold, where only the flexure restrains the heavily damped
     // pendulum (time constant D/K_h ≈ 350 s).
     for (double deg : {5.0, 37.0, 90.0, 200.0, 270.0}) {
-      const double a = deg * kPi / 180.0;
+      const double a = units::RadiansFromDegrees(deg);
       const Eigen::Vector3d f =
           g * Eigen::Vector3d(std::sin(a), std::cos(a) * 0.8, 0.6 * std::cos(a));
       sim::Simulator sim(Driven(BuildCapturedPendulousAccel(c.p), Constant(f)),

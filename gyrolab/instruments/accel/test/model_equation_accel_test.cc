@@ -4,7 +4,6 @@
 #include "gyrolab/instruments/accel/model_equation_accel.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -73,7 +72,7 @@ TEST(ModelEquationAccel, TiltCurrentsAreTheHandbookCardinalPoints) {
   p.axis_error = (20.0 * u::arcsec).si();
   const double s = p.ScaleFactor();
   for (double deg : {0.0, 30.0, 90.0, 135.0, 180.0, 270.0, 315.0}) {
-    const double alpha = deg * std::numbers::pi / 180.0;
+    const double alpha = units::RadiansFromDegrees(deg);
     const StaticCapture c = SolveStaticCapture(p, Tilt(alpha));
     const double theta = c.current / (p.pickoff_gradient * p.amplifier_gain);
     EXPECT_NEAR(c.pendulum_angle, theta, 1e-16);
@@ -84,7 +83,7 @@ TEST(ModelEquationAccel, TiltCurrentsAreTheHandbookCardinalPoints) {
         << deg;
   }
   // The four cardinal points give B and γ back (small-angle formulas of p. 57).
-  auto i = [&](double deg) { return ForceCoilCurrent(p, Tilt(deg * std::numbers::pi / 180.0)); };
+  auto i = [&](double deg) { return ForceCoilCurrent(p, Tilt(units::RadiansFromDegrees(deg))); };
   // The hang-off is the second-order residue: g (θ0 − θ180)/2 = g·(b g)·sin γ for the bias.
   const double residue = g * p.HangOffPerAcceleration() * g * std::sin(p.axis_error);
   EXPECT_NEAR((i(0) + i(180)) / (2 * s), p.bias, 1.01 * residue);
@@ -97,7 +96,7 @@ TEST(ModelEquationAccel, DemagnetizingGivesTheBiasDiscrepancy) {
   p.bias = (40.0 * u::ug).si();
   p.demagnetizing = (30.0 * u::ppm_per_mA).si();
   const double s = p.ScaleFactor();
-  auto i = [&](double deg) { return ForceCoilCurrent(p, Tilt(deg * std::numbers::pi / 180.0)); };
+  auto i = [&](double deg) { return ForceCoilCurrent(p, Tilt(units::RadiansFromDegrees(deg))); };
   const double b1 = (i(0) + i(180)) / (2 * s);   // zero-g bias: true bias
   const double b2 = (i(90) + i(270)) / (2 * s);  // one-g bias: bias + demagnetizing
   EXPECT_NEAR(b1, p.bias, 1e-11);

@@ -4,13 +4,13 @@
 #include "gyrolab/instruments/gyro/error_mechanisms.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "gyrolab/blocks/basic.h"
 #include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/instruments/gyro/float_dynamics.h"
 #include "gyrolab/instruments/gyro/model_equation.h"
 #include "gyrolab/instruments/gyro/model_equation_sampler.h"
@@ -20,8 +20,8 @@
 namespace gyrolab::instruments {
 namespace {
 
-constexpr double kG = 9.80665;
-constexpr double kDegPerH = kPi / 180.0 / 3600.0;
+constexpr double kG = units::g0.si();
+constexpr double kDegPerH = units::deg_per_h.si();
 
 // A 100 g rotor on bearings of 2.0e7 N/m axial and 1.8e7 N/m radial (≈ 2.1 kHz).
 AnisoelasticSuspension Bearings(double damping_ratio = 0.05) {
@@ -44,7 +44,7 @@ TEST(Anisoelastic, StaticTorqueFromTheRotorSimulationIsEq73) {
   run.settle_periods = 0;
   run.average_periods = 2;
   for (double deg : {0.0, 20.0, 45.0, 70.0, 90.0, 135.0}) {
-    const double theta = deg * kPi / 180.0;
+    const double theta = units::RadiansFromDegrees(deg);
     const double sim = SimulateAnisoelasticTorque(
         s, [&](double) { return InPlane(3 * kG, theta); }, run);
     const double eq73 = Eq73Torque(s, 3 * kG, theta);
@@ -77,7 +77,7 @@ TEST(Anisoelastic, VibratoryMeanTorqueFromTheSimulationMatchesEq74AtSeveralAngle
   const double fn = std::sqrt(s.radial_stiffness / s.rotor_mass) / (2 * kPi);  // ≈ 2.1 kHz
   for (double f_hz : {50.0, 400.0, 0.6 * fn}) {
     for (double deg : {0.0, 30.0, 45.0, 60.0, 90.0}) {
-      const double theta = deg * kPi / 180.0, w = 2 * kPi * f_hz, amp = 5 * kG;
+      const double theta = units::RadiansFromDegrees(deg), w = 2 * kPi * f_hz, amp = 5 * kG;
       PeriodicRun run;
       run.frequency_hz = f_hz;
       run.settle_periods = static_cast<int>(f_hz / 10) + 20;  // ≫ 1/(ζ ω_n) = 2 ms
@@ -116,7 +116,7 @@ TEST(Rectification, ConingFloatSimulationGivesEq77) {
   const FloatedGyroParameters p = QuietGyro();
   for (double f_hz : {5.0, 20.0, 40.0}) {
     for (double psi_deg : {0.0, 45.0, 90.0, 150.0}) {
-      const Coning c{1e-4, 1e-4, psi_deg * kPi / 180.0, 2 * kPi * f_hz};
+      const Coning c{1e-4, 1e-4, units::RadiansFromDegrees(psi_deg), 2 * kPi * f_hz};
       PeriodicRun run;
       run.frequency_hz = f_hz;
       run.settle_periods = static_cast<int>(f_hz) + 10;  // loop transients decay in ≈ 0.1 s
@@ -225,7 +225,7 @@ TEST(MassUnbalance, Eq66FromTheModelEquationUnderTiltAndGLoad) {
   const double omega_h = p.mass_unbalance_ia * kG;  // horizontal-OA drift at 1 g
   for (double n : {1.0, 5.0}) {
     for (double tilt_deg : {0.0, 10.0, 45.0, 90.0}) {
-      const double tilt = tilt_deg * kPi / 180.0;
+      const double tilt = units::RadiansFromDegrees(tilt_deg);
       const Eigen::Vector3d f(0.0, n * kG * std::cos(tilt), n * kG * std::sin(tilt));
       EXPECT_NEAR(SensedRate(p, Eigen::Vector3d::Zero(), f),
                   MassUnbalanceDriftEq66(omega_h, tilt, n), 1e-18);

@@ -6,6 +6,7 @@
 
 #include "gyrolab/blocks/basic.h"
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/instruments/gyro/captured_gyro.h"
 #include "gyrolab/instruments/gyro/float_dynamics.h"
 #include "gyrolab/instruments/gyro/model_equation.h"
@@ -15,7 +16,7 @@
 namespace gyrolab::instruments {
 namespace {
 
-constexpr double kDegPerH = std::numbers::pi / 180.0 / 3600.0;
+constexpr double kDegPerH = units::deg_per_h.si();
 
 FloatedGyroParameters Quiet() {
   FloatedGyroParameters p = NavigationGradeFloatedGyro();
@@ -73,7 +74,7 @@ TEST(FloatedGyro, RejectsNonPositiveFloatInertiaNamingTheField) {
 
 TEST(FloatDynamics, OpenLoopOutputIntegratesInputRateWithTimeConstantJOverB) {
   const FloatedGyroParameters p = Quiet();
-  const double w = 10.0 * std::numbers::pi / 180.0 / 60.0;  // 10 °/min
+  const double w = units::RadiansFromDegrees(10.0) / units::min.si();  // 10 °/min
   sim::Simulator sim(OpenLoopFloat(p, w), {.step_ns = 10'000});
   const double J = p.float_inertia, B = p.float_damping, H = p.AngularMomentum();
   // Systematic drift adds to the input (no specific force: only R).
@@ -92,12 +93,12 @@ TEST(FloatDynamics, OpenLoopOutputIntegratesInputRateWithTimeConstantJOverB) {
 
 TEST(FloatDynamics, StopsLimitTheFloatAngle) {
   FloatedGyroParameters p = Quiet();
-  sim::Simulator sim(OpenLoopFloat(p, 1.0 * std::numbers::pi / 180.0), {.step_ns = 10'000});
+  sim::Simulator sim(OpenLoopFloat(p, units::RadiansFromDegrees(1.0)), {.step_ns = 10'000});
   sim.AdvanceTo(SecondsToNs(1.0));
   const double theta = sim.context().continuous_state()[0];
   // Without stops θ would be (H/B)·1°/s·1 s = 12.5°; the stop holds it at 2° plus the
   // contact deflection H ω / K_stop.
-  const double contact = p.AngularMomentum() * (std::numbers::pi / 180.0) /
+  const double contact = p.AngularMomentum() * units::kRadiansPerDegree /
                          (p.float_inertia * std::pow(2 * std::numbers::pi * 200.0, 2));
   EXPECT_NEAR(theta, p.stop_angle + contact, 1e-6);
 }
@@ -193,7 +194,7 @@ TEST(CapturedGyro, CurrentLimitSaturatesBeyondTheCaptureRange) {
 
 TEST(ModelEquation, DriftFollowsEquation46InEveryOrientation) {
   const FloatedGyroParameters p = NavigationGradeFloatedGyro();
-  const double g = 9.80665;
+  const double g = units::g0.si();
   // SA up (a_s = +g): R + MU_IA; IA up (a_i = +g): R − MU_SA (handbook eq 48, 49).
   EXPECT_NEAR(SystematicDrift(p, 0, g), p.fixed_drift + p.mass_unbalance_ia * g, 1e-20);
   EXPECT_NEAR(SystematicDrift(p, g, 0), p.fixed_drift - p.mass_unbalance_sa * g, 1e-20);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/blocks/basic.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/instruments/gyro/captured_gyro.h"
 #include "gyrolab/instruments/gyro/model_equation.h"
 #include "gyrolab/sim/simulator.h"
@@ -46,8 +47,8 @@ TEST(ModelEquationGyro, CurrentIsTheModelEquationInEveryOrientation) {
 
 TEST(ModelEquationGyro, RandomDriftIsRung3sSampleForSampleForTheSameSeed) {
   FloatedGyroParameters p = NavigationGradeFloatedGyro();
-  p.angle_random_walk = (0.003 * 3.14159265358979 / 180.0) / 60.0;  // 0.003 °/√h
-  p.markov_sigma = 0.002 * 3.14159265358979 / 180.0 / 3600.0;
+  p.angle_random_walk = (0.003 * units::deg_per_sqrt_h).si();  // 0.003 °/√h
+  p.markov_sigma = (0.002 * units::deg_per_h).si();
   p.markov_correlation_time = 100.0;
   p.noise_period_s = 0.01;
   const Eigen::Vector3d w(7e-5, 0, 0), f(0, 0, 9.8);

@@ -1,12 +1,12 @@
 // Pivot stiction of the floated gyro (docs/reference/models/floated-gyro.md): the elasto-plastic
 // torque, the quasi-static play operator, and the captured loop holding or following rate steps.
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "gyrolab/blocks/basic.h"
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/instruments/gyro/captured_gyro.h"
 #include "gyrolab/instruments/gyro/error_mechanisms.h"
 #include "gyrolab/instruments/gyro/model_equation.h"
@@ -15,7 +15,7 @@
 namespace gyrolab::instruments {
 namespace {
 
-constexpr double kDegPerH = std::numbers::pi / 180.0 / 3600.0;
+constexpr double kDegPerH = units::deg_per_h.si();
 
 TEST(Stiction, TorqueSaturatesAtTheBreakawayTorqueBeyondThePreslidingAngle) {
   GyroErrorMechanisms m;

@@ -3,19 +3,19 @@
 #include "gyrolab/reduction/accel/counting.h"
 
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_constants.h"
 
 namespace gyrolab::reduction::accel {
 namespace {
 
-constexpr double kG = 9.80665;
+constexpr double kG = units::g0.si();
 
 struct Truth {
   double k0 = 5e-4, k1 = 20.0, k2 = 2e-5, k3 = 5e-6;
@@ -86,7 +86,7 @@ TEST(CountingReduction, PulseWeightIsTheInverseScaleFactor) {
 }
 
 TEST(CountingReduction, EarthRateAboutIaIsOmegaAtTheLatitudeAngle) {
-  const double lat = 40.88 * kPi / 180.0;
+  const double lat = units::RadiansFromDegrees(40.88);
   EXPECT_NEAR(EarthRateAboutIa(lat, lat), earth::kEarthRate, 1e-18);
   EXPECT_NEAR(EarthRateAboutIa(lat, lat + kPi / 2), 0.0, 1e-18);
   // Dial 0: IA north, the horizontal component Ω cos L.

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "synthetic_tilt_record.h"
 
 namespace gyrolab::reduction {
@@ -106,7 +107,7 @@ TEST(FourPointTilt, BadRecordsNameTheProblem) {
   expect(TiltRecord(m, Rotation::kAboutHa, {0, 90, 180, 90}), "appears twice");
   expect(TiltRecord(m, Rotation::kAboutHa, {0, 90, 180, 45}), "dial angle 45°");
   TiltRecordOptions radians;
-  radians.angle_scale = std::numbers::pi / 180.0;  // degrees column holding radians
+  radians.angle_scale = units::kRadiansPerDegree;  // degrees column holding radians
   expect(TiltRecord(m, Rotation::kAboutHa, {0, 90, 180, 270}, radians), "radians");
   DialRecordOptions limit;
   limit.current_limit_A = 1.0e-3;  // below the 1-g current: 90° and 270° saturate

@@ -86,7 +86,7 @@ TEST(AccelHighG, AddedWeightTestSeesKTwoAndKThreeAtNTimesG) {
   std::vector<HighGPoint> pts;
   for (double n : {1.0, 2.0, 3.0, 5.0, 8.0}) {
     for (double a : {0.0, 90.0, 180.0, 270.0, 45.0, 135.0, 225.0, 315.0}) {
-      HighGPoint p = AddedWeightPoint(n, a * std::numbers::pi / 180, kG, 0.0, 0.0, 0.0);
+      HighGPoint p = AddedWeightPoint(n, units::RadiansFromDegrees(a), kG, 0.0, 0.0, 0.0);
       p.current_A = ModelEquationCurrent(c, p.specific_force_c);
       pts.push_back(p);
     }

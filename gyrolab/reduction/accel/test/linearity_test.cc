@@ -3,7 +3,6 @@
 #include "gyrolab/reduction/accel/linearity.h"
 
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <vector>
 
@@ -13,6 +12,7 @@
 
 #include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/reduction/accel/test/synthetic_accel.h"
 #include "gyrolab/reduction/accel/tilt_model_fit.h"
 
@@ -159,7 +159,7 @@ TEST(AccelLinearity, RecordAdapterRejectsRadiansInADegreeColumnAndChangingAngles
     for (int i = 0; i < 4; ++i) {
       cur.values.push_back(1e-3 * std::sin(k * kPi / 6));
       // Radians written into the degree column: loaded as k·π/6 "degrees".
-      ang.values.push_back(k * kPi / 6 * kPi / 180);
+      ang.values.push_back(units::RadiansFromDegrees(k * kPi / 6));
     }
     s.end = cur.values.size();
     rec.segments.push_back(s);

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <numbers>
 #include <random>
 #include <vector>
 
@@ -21,9 +20,9 @@ namespace gyrolab::reduction::accel {
 namespace {
 
 const double kG = units::g0.si();
-constexpr double kScale = 1.5e-3 / 9.80665;  // S, A per m/s² (1.5 mA/g)
+constexpr double kScale = 1.5e-3 / units::g0.si();  // S, A per m/s² (1.5 mA/g)
 constexpr double kWn = kTwoPi * 500.0, kZeta = 0.3;
-constexpr double kThetaPerA = 5e-5 / 9.80665;  // static hang-off, rad per m/s²
+constexpr double kThetaPerA = 5e-5 / units::g0.si();  // static hang-off, rad per m/s²
 
 std::complex<double> Loop(double f_hz) {
   return kScale * second_order::FrequencyResponse(kZeta, kWn, kTwoPi * f_hz);

@@ -4,17 +4,17 @@
 #include "gyrolab/reduction/accel/sled.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/random.h"
+#include "gyrolab/core/units.h"
 
 namespace gyrolab::reduction {
 namespace {
 
-constexpr double kG = 9.80665;
+constexpr double kG = units::g0.si();
 
 struct Truth {
   double k0 = 50e-6 * kG, k1 = 100e-6, k2 = 20e-6 / kG, k3 = 5e-6 / (kG * kG);
@@ -58,7 +58,7 @@ SledRecord Synthetic(const Truth& k, double theta, double timing_sigma, std::uin
 }
 
 TEST(SledReduction, RecoversTheCoefficientsExactlyWithNoiseOff) {
-  for (double theta : {0.0, 1.5 * std::numbers::pi / 180}) {
+  for (double theta : {0.0, units::RadiansFromDegrees(1.5)}) {
     const Truth k;
     SledReductionOptions o;
     o.ia_pitch = theta;
@@ -136,7 +136,7 @@ TEST(SledReduction, CrossAxisTermsAreAbsorbedAsTheClosedFormSays) {
   // Apparent coefficients against a direct expansion of (c0 + c1 f)(f tan θ − g / cos θ).
   SledCrossAxisTerms x;
   x.m0 = 30e-6, x.m1 = 8e-6 / kG, x.n0 = -40e-6, x.n1 = 12e-6 / kG;
-  const double theta = 3 * std::numbers::pi / 180, phi = 0.7;
+  const double theta = units::RadiansFromDegrees(3), phi = 0.7;
   const Eigen::Vector4d k(50e-6 * kG, 100e-6, 20e-6 / kG, 5e-6 / (kG * kG));
   const Eigen::Vector4d a = SledApparentCoefficients(k, x, theta, phi, kG);
   for (double f : {-3 * kG, -0.1, 0.0, 2.0, 5 * kG}) {

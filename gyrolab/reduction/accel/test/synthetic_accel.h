@@ -3,7 +3,6 @@
 // angles (tilt about HA: f = g (sin α, cos α, 0); about PA: f = g (sin α, 0, cos α), case axes
 // IA, PA, HA), optionally with Gaussian current noise.
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -39,7 +38,7 @@ inline Eigen::Vector3d TiltSpecificForce(double angle_rad, TiltAxis axis, double
 // Angles 0, step, 2 step, ... < 360 deg.
 inline std::vector<double> AnglesEvery(double step_deg) {
   std::vector<double> a;
-  for (double d = 0; d < 360 - 1e-9; d += step_deg) a.push_back(d * std::numbers::pi / 180);
+  for (double d = 0; d < 360 - 1e-9; d += step_deg) a.push_back(units::RadiansFromDegrees(d));
   return a;
 }
 

@@ -7,12 +7,12 @@
 // up = (0, sin α, cos α). White current noise from a seeded RandomStream. Header-only.
 #include <cmath>
 #include <cstdint>
-#include <numbers>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "gyrolab/core/random.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/records/test_record.h"
 
 namespace gyrolab::reduction::testing {
@@ -54,7 +54,7 @@ inline records::TestRecord TiltRecord(const Eq101& m, Rotation rotation,
   records::Channel current{"torquer_current", {}}, angle{"head_angle_rad", {}};
   int k = 0;
   for (double d : dial_deg) {
-    const double alpha = d * std::numbers::pi / 180.0;
+    const double alpha = units::RadiansFromDegrees(d);
     const double i0 = m.Current(UpInCase(rotation, alpha));
     records::Segment seg;
     seg.position = ++k;

@@ -12,13 +12,14 @@
 #include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/second_order.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/reduction/common/sine_fit.h"
 
 namespace gyrolab::reduction {
 namespace {
 
 struct Truth {
-  double s = 0.05 * 180 / std::numbers::pi * 4.5;  // V per rad/s (4.5 V/deg · H/K)
+  double s = units::DegreesFromRadians(0.05) * 4.5;  // V per rad/s (4.5 V/deg · H/K)
   double wn = kTwoPi * 30.0;
   double zeta = 0.5;
 };

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -114,7 +113,7 @@ TEST(RateTableReduction, LinearGyroIsRecoveredExactlyWithNoiseOff) {
   EXPECT_NEAR(r.hysteresis.value, 0.0, 1e-12);
   EXPECT_EQ(r.ladder.size(), 21u);
   EXPECT_NEAR(r.full_scale / kDph,
-              200 + earth::kEarthRate * std::sin(40.88 * std::numbers::pi / 180) / kDph, 1e-9);
+              200 + earth::kEarthRate * std::sin(units::RadiansFromDegrees(40.88)) / kDph, 1e-9);
 }
 
 TEST(RateTableReduction, CubicTorquerNonlinearityMatchesTheClosedFormDeviation) {
@@ -199,7 +198,7 @@ TEST(RateTableReduction, InputLimitBracketsTheCaptureRange) {
       steps.push_back({4000 + ++i, sign * l * kDph});
   const RateTableResult r = ReduceRateTableTest(Make(s, steps));
   ASSERT_EQ(r.limits.size(), 2u);
-  const double earth = earth::kEarthRate * std::sin(40.88 * std::numbers::pi / 180);
+  const double earth = earth::kEarthRate * std::sin(units::RadiansFromDegrees(40.88));
   const double cw = 0.4 * s.K - earth - s.D, ccw = 0.4 * s.K + earth + s.D;
   EXPECT_LE(*r.limits[0].held, cw * 1.02);
   EXPECT_GT(*r.limits[0].first_failed, cw);

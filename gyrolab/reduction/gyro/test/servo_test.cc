@@ -1,11 +1,11 @@
 #include "gyrolab/reduction/gyro/servo.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_constants.h"
 #include "gyrolab/records/servo_positions.h"
 #include "gyrolab/reduction/gyro/torquer_linearity.h"
@@ -13,7 +13,7 @@
 namespace gyrolab::reduction {
 namespace {
 
-constexpr double kDegPerHour = std::numbers::pi / 180.0 / 3600.0;
+constexpr double kDegPerHour = units::deg_per_h.si();
 
 struct Coefficients {
   double r_iav, r_savn, r_savs, mu_ia, mu_sa;  // rad/s
@@ -81,7 +81,7 @@ TEST(ServoTestReduction, RecoversTheCoefficientsOfTheTorqueSum) {
   const Coefficients c{0.01 * kDegPerHour, 0.012 * kDegPerHour, 0.008 * kDegPerHour,
                        0.5 * kDegPerHour, -0.3 * kDegPerHour};
   ServoReductionOptions o;
-  o.precise_angle_rad = 0.5 * std::numbers::pi / 180;  // large: c̄ matters
+  o.precise_angle_rad = units::RadiansFromDegrees(0.5);  // large: c̄ matters
   const ServoTestResult r = ReduceServoTest(SyntheticServoRecord(c, 2, o.precise_angle_rad), o);
   ASSERT_EQ(r.series.size(), 2u);
   EXPECT_NEAR(r.R_IAV.value / kDegPerHour, 0.01, 1e-9);
@@ -97,7 +97,7 @@ TEST(ServoTestReduction, RecoversTheCoefficientsOfTheTorqueSum) {
 TEST(ServoTestReduction, NamesAMissingOrRepeatedPositionAndAShortSegment) {
   const Coefficients c{0, 0, 0, 0, 0};
   ServoReductionOptions o;
-  o.precise_angle_rad = 0.01 * std::numbers::pi / 180;
+  o.precise_angle_rad = units::RadiansFromDegrees(0.01);
   records::TestRecord rec = SyntheticServoRecord(c, 1, o.precise_angle_rad);
   rec.source = "lab.csv";
   records::TestRecord repeated = rec;

@@ -1,7 +1,6 @@
 #include "gyrolab/reduction/gyro/tumble.h"
 
 #include <cmath>
-#include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -69,7 +68,7 @@ struct Synthetic {
 records::TestRecord Continuous(const Gyro& gy, const Synthetic& s) {
   records::TestRecord r;
   r.procedure = TumbleProcedureName(s.configuration);
-  r.site.latitude_rad = 40.88 * kPi / 180.0;
+  r.site.latitude_rad = units::RadiansFromDegrees(40.88);
   const auto c = Coefficients(gy, s.configuration, r.site.latitude_rad, r.site.LocalGravity());
   r.readouts = {{"torquer_current", {}}, {"table_angle_rad", {}}};
   std::mt19937_64 rng(s.seed);
@@ -215,7 +214,7 @@ records::TestRecord Steps(const Gyro& gy, int n, int revolutions, double spacing
                           bool both_ways = false) {
   records::TestRecord r;
   r.procedure = "tumble-polar";
-  r.site.latitude_rad = 40.88 * kPi / 180.0;
+  r.site.latitude_rad = units::RadiansFromDegrees(40.88);
   const auto c =
       Coefficients(gy, TumbleConfiguration::kPolar, r.site.latitude_rad, r.site.LocalGravity());
   r.readouts = {{"torquer_current", {}}, {"table_angle_rad", {}}};

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 
 namespace gyrolab::reduction::drift {
 namespace {
@@ -77,7 +78,7 @@ TEST(DriftSignature, AStepOncePerCycleIsAMassShift) {
   std::vector<double> v = Healthy(4);
   // The part slides at θ = 100° and back at 280°: ±0.01 °/h.
   for (std::size_t i = 0; i < v.size(); ++i) {
-    const double phase = std::fmod(Theta(i), 2 * std::numbers::pi) * 180.0 / std::numbers::pi;
+    const double phase = units::DegreesFromRadians(std::fmod(Theta(i), 2 * std::numbers::pi));
     v[i] += (phase >= 100.0 && phase < 280.0) ? 0.005 : -0.005;
   }
   const SignatureResult r = DiagnoseDriftSignature(v, kDt, {});

@@ -2,7 +2,6 @@
 // the overlapping Allan variance against Monte Carlo, the IRLS bias removal, model selection,
 // the slope read-off and the engineering-unit figures.
 #include <cmath>
-#include <numbers>
 #include <set>
 #include <string>
 #include <vector>
@@ -318,7 +317,7 @@ TEST(NoiseFit, FiguresAreInEngineeringUnitsWithUnconfusableNames) {
   EXPECT_NEAR(find(gyro, "rate_random_walk").value, 0.3, 1e-12);
   EXPECT_NEAR(find(gyro, "rate_ramp").value, 4.0, 1e-12);
   // 0.1 °/√h = 0.1·(π/180)/60 rad/s/√Hz; σ per 10 ms sample = N/√Δt.
-  const double n_si = 0.1 * std::numbers::pi / 180 / 60;
+  const double n_si = units::RadiansFromDegrees(0.1) / units::sqrt_h.si();
   EXPECT_NEAR(find(gyro, "angle_random_walk_density").value, n_si, 1e-18);
   EXPECT_NEAR(find(gyro, "angle_random_walk_discrete_sigma").value, n_si / 0.1, 1e-17);
   EXPECT_NEAR(find(gyro, "rate_random_walk_discrete_sigma").value,

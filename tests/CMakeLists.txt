@@ -12,6 +12,9 @@ add_test(NAME cli.bad_input_and_outputs
 # The include layering of ../shared/design/architecture.md.
 add_test(NAME layering.includes_point_down
   COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_layering.py ${PROJECT_SOURCE_DIR})
+# No hand-written unit conversion (π, 180/π, π/180) outside gyrolab/core (tools/check_units.py).
+add_test(NAME units.no_hand_conversions
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_units.py ${PROJECT_SOURCE_DIR})
 # Sources follow the repository's .clang-format (skipped where clang-format is not installed).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

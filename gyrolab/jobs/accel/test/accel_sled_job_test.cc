@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/reduction/accel/sled_record.h"
 #include "gyrolab/scenario/sections.h"
 
@@ -91,7 +92,7 @@ TEST(AccelSledJob, CountedTelemetryIsWithin4SigmaExceptTheLimitCycleBiasOfK0) {
 TEST(AccelSledJob, CrossAxisTermsAreAbsorbedAndSeparatedByA180DegreeRoll) {
   AccelSledScenario s = Short(1);
   s.vms.timing_error_s = 0.0;
-  s.sled.ia_pitch = 3.0 * std::numbers::pi / 180.0;
+  s.sled.ia_pitch = units::RadiansFromDegrees(3.0);
   s.accelerometer.m0 = 200e-6;  // along PA: f_PA = 0 on the sled, no effect at roll 0
   s.accelerometer.m1 = 30e-6 / kG;
   s.accelerometer.n0 = -100e-6;  // 100 µg per g along HA: K0' = K0 + 100 µg/cos θ

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Core>
 
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/instruments/accel/model_equation_accel.h"
@@ -60,7 +61,7 @@ TEST(AccelTiltJob, NoiseFreeFiguresAreTheCoefficientsOfTheInstrumentsPhysics) {
   // reduction add nothing.
   Eigen::Vector4d currents;
   for (int k = 0; k < 4; ++k) {
-    const double a = k * 1.5707963267948966;
+    const double a = k * (kPi / 2);
     currents[k] =
         instruments::ForceCoilCurrent(p, g * Eigen::Vector3d(std::sin(a), std::cos(a), 0));
   }

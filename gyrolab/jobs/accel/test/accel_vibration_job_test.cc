@@ -7,7 +7,6 @@
 #include "gyrolab/jobs/accel/accel_vibration_job.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -21,7 +20,7 @@ namespace {
 
 namespace u = gyrolab::units;
 namespace ra = gyrolab::reduction::accel;
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = units::kRadiansPerDegree;
 
 // A clean instrument (no axis errors, threshold, noise) and short dwells: 20 ms records hold
 // whole cycles (at least 2) of multiples of 50 Hz from 100 Hz.

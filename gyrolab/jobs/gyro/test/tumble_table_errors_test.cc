@@ -2,7 +2,6 @@
 // docs/gyro/tumble-test.md, "Table errors"): each error injected alone into the noise-free rung-3
 // simulation, the coefficients compared with the run on the ideal table.
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
@@ -82,7 +81,7 @@ TEST(TumbleTableErrors, EncoderErrorMovesTheFirstHarmonicIntoTheMeanAndTheSecond
   TumbleScenario s = QuietShipped();
   const auto axis = lab::TumbleAxis::kEquatorial;
   const auto ideal = Coefficients(RunTumble(s, axis, 1));
-  const double e = 100.0 * u::arcsec.si(), psi = 30.0 * std::numbers::pi / 180.0;
+  const double e = 100.0 * u::arcsec.si(), psi = units::RadiansFromDegrees(30.0);
   TumbleScenario t = s;
   t.table.encoder_error = e;
   t.table.encoder_error_phase = psi;

@@ -12,39 +12,39 @@ Constant::Constant(std::string name, Eigen::VectorXd value)
   Require(value_.size() > 0 && value_.allFinite(), "Constant '" + this->name() + "'",
           "value must be non-empty and finite");
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("y", static_cast<int>(value_.size()));
+  y_out_ = DeclareOutputPort("y", static_cast<int>(value_.size()));
 }
 
 void Constant::CalcOutputs(const sim::BlockContext&, const sim::BlockOutputs& out) const {
-  std::copy(value_.data(), value_.data() + value_.size(), out[0].begin());
+  std::copy(value_.data(), value_.data() + value_.size(), out[y_out_].begin());
 }
 
 TimeFunction::TimeFunction(std::string name, int size, Function f)
     : Block(std::move(name)), f_(std::move(f)) {
   Require(static_cast<bool>(f_), "TimeFunction '" + this->name() + "'", "needs a function");
-  DeclareOutputPort("y", size);
+  y_out_ = DeclareOutputPort("y", size);
 }
 
 void TimeFunction::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  f_(c.time_s(), out[0]);
+  f_(c.time_s(), out[y_out_]);
 }
 
 Gain::Gain(std::string name, Eigen::MatrixXd gain)
     : Block(std::move(name)), gain_(std::move(gain)) {
   Require(gain_.size() > 0 && gain_.allFinite(), "Gain '" + this->name() + "'",
           "gain must be non-empty and finite");
-  DeclareInputPort("u", static_cast<int>(gain_.cols()));
+  u_in_ = DeclareInputPort("u", static_cast<int>(gain_.cols()));
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("y", static_cast<int>(gain_.rows()));
+  y_out_ = DeclareOutputPort("y", static_cast<int>(gain_.rows()));
 }
 
 Gain::Gain(std::string name, double gain, int size)
     : Gain(std::move(name), Eigen::MatrixXd::Identity(size, size) * gain) {}
 
 void Gain::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  const auto u = c.input(0);
+  const auto u = c.input(u_in_);
   Eigen::Map<const Eigen::VectorXd> in(u.data(), static_cast<Eigen::Index>(u.size()));
-  Eigen::Map<Eigen::VectorXd> y(out[0].data(), gain_.rows());
+  Eigen::Map<Eigen::VectorXd> y(out[y_out_].data(), gain_.rows());
   y.noalias() = gain_ * in;
 }
 
@@ -54,17 +54,17 @@ Summer::Summer(std::string name, std::vector<double> signs, int size)
   for (std::size_t i = 0; i < signs_.size(); ++i) {
     Require(signs_[i] == 1.0 || signs_[i] == -1.0, "Summer '" + this->name() + "' sign",
             "each sign must be +1 or -1");
-    DeclareInputPort("in" + std::to_string(i), size);
+    in_.push_back(DeclareInputPort("in" + std::to_string(i), size));
   }
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("y", size);
+  y_out_ = DeclareOutputPort("y", size);
 }
 
 void Summer::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  auto y = out[0];
+  auto y = out[y_out_];
   std::fill(y.begin(), y.end(), 0.0);
   for (std::size_t i = 0; i < signs_.size(); ++i) {
-    const auto u = c.input(static_cast<int>(i));
+    const auto u = c.input(in_[i]);
     for (int k = 0; k < size_; ++k)
       y[static_cast<std::size_t>(k)] += signs_[i] * u[static_cast<std::size_t>(k)];
   }
@@ -75,9 +75,9 @@ Integrator::Integrator(std::string name, int size, Eigen::VectorXd initial)
   if (initial_.size() == 0) initial_ = Eigen::VectorXd::Zero(size);
   Require(initial_.size() == size, "Integrator '" + this->name() + "'",
           "initial value must have the block's size");
-  DeclareInputPort("u", size, /*feedthrough=*/false);
+  u_in_ = DeclareInputPort("u", size, /*feedthrough=*/false);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("y", size);
+  y_out_ = DeclareOutputPort("y", size);
   DeclareContinuousState(size);
 }
 
@@ -86,53 +86,53 @@ void Integrator::SetInitialState(std::span<double> xc, std::span<double>) const 
 }
 
 void Integrator::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  std::copy(c.xc(), c.xc() + initial_.size(), out[0].begin());
+  std::copy(c.xc(), c.xc() + initial_.size(), out[y_out_].begin());
 }
 
 void Integrator::CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const {
-  const auto u = c.input(0);
+  const auto u = c.input(u_in_);
   std::copy(u.begin(), u.end(), xdot.begin());
 }
 
 Saturation::Saturation(std::string name, double lower, double upper)
     : Block(std::move(name)), lower_(lower), upper_(upper) {
   Require(lower < upper, "Saturation '" + this->name() + "'", "lower limit must be < upper");
-  DeclareInputPort("u");
+  u_in_ = DeclareInputPort("u");
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("y");
+  y_out_ = DeclareOutputPort("y");
 }
 
 void Saturation::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  out.scalar(0) = std::clamp(c.scalar_input(0), lower_, upper_);
+  out.scalar(y_out_) = std::clamp(c.scalar_input(u_in_), lower_, upper_);
 }
 
 Quantizer::Quantizer(std::string name, double quantum) : Block(std::move(name)), quantum_(quantum) {
   Require(quantum > 0 && std::isfinite(quantum), "Quantizer '" + this->name() + "'.quantum",
           "must be > 0");
-  DeclareInputPort("u");
+  u_in_ = DeclareInputPort("u");
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("y");
+  y_out_ = DeclareOutputPort("y");
 }
 
 void Quantizer::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  out.scalar(0) = quantum_ * std::round(c.scalar_input(0) / quantum_);
+  out.scalar(y_out_) = quantum_ * std::round(c.scalar_input(u_in_) / quantum_);
 }
 
 SampleHold::SampleHold(std::string name, TimeNs period_ns, int size) : Block(std::move(name)) {
-  DeclareInputPort("u", size, /*feedthrough=*/false);
+  u_in_ = DeclareInputPort("u", size, /*feedthrough=*/false);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("y", size);
+  y_out_ = DeclareOutputPort("y", size);
   DeclareDiscreteState(size, period_ns);
 }
 
 void SampleHold::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  auto y = out[0];
+  auto y = out[y_out_];
   std::copy(c.xd(), c.xd() + y.size(), y.begin());
 }
 
 void SampleHold::DiscreteUpdate(const sim::BlockContext& c, std::span<double> xd_next,
                                 RandomStream*) const {
-  const auto u = c.input(0);
+  const auto u = c.input(u_in_);
   std::copy(u.begin(), u.end(), xd_next.begin());
 }
 

@@ -8,6 +8,7 @@
 //   Saturation    y = clamp(u, lo, hi)
 //   Quantizer     y = q·round(u/q)               (mid-tread)
 //   SampleHold    y = u(t_k) held over [t_k, t_k + T)
+// Ports: input "u" (Summer: "in0", "in1", ...), output "y"; the sizes follow the parameters.
 #include <functional>
 #include <vector>
 
@@ -24,6 +25,7 @@ class Constant final : public sim::Block {
 
  private:
   Eigen::VectorXd value_;
+  sim::OutputPort y_out_;
 };
 
 class TimeFunction final : public sim::Block {
@@ -35,6 +37,7 @@ class TimeFunction final : public sim::Block {
 
  private:
   Function f_;
+  sim::OutputPort y_out_;
 };
 
 class Gain final : public sim::Block {
@@ -45,6 +48,8 @@ class Gain final : public sim::Block {
 
  private:
   Eigen::MatrixXd gain_;
+  sim::InputPort u_in_;
+  sim::OutputPort y_out_;
 };
 
 class Summer final : public sim::Block {
@@ -56,6 +61,8 @@ class Summer final : public sim::Block {
  private:
   std::vector<double> signs_;
   int size_;
+  std::vector<sim::InputPort> in_;  // in0, in1, ...
+  sim::OutputPort y_out_;
 };
 
 class Integrator final : public sim::Block {
@@ -67,6 +74,8 @@ class Integrator final : public sim::Block {
 
  private:
   Eigen::VectorXd initial_;
+  sim::InputPort u_in_;
+  sim::OutputPort y_out_;
 };
 
 class Saturation final : public sim::Block {
@@ -76,6 +85,8 @@ class Saturation final : public sim::Block {
 
  private:
   double lower_, upper_;
+  sim::InputPort u_in_;
+  sim::OutputPort y_out_;
 };
 
 class Quantizer final : public sim::Block {
@@ -85,6 +96,8 @@ class Quantizer final : public sim::Block {
 
  private:
   double quantum_;
+  sim::InputPort u_in_;
+  sim::OutputPort y_out_;
 };
 
 class SampleHold final : public sim::Block {
@@ -93,6 +106,10 @@ class SampleHold final : public sim::Block {
   void CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const override;
   void DiscreteUpdate(const sim::BlockContext& c, std::span<double> xd_next,
                       RandomStream*) const override;
+
+ private:
+  sim::InputPort u_in_;
+  sim::OutputPort y_out_;
 };
 
 }  // namespace gyrolab::blocks

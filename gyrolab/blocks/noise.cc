@@ -18,13 +18,13 @@ WhiteNoise::WhiteNoise(std::string name, double density, TimeNs period_ns)
   // σ_held = N/√Δt so that the mean over τ has variance N²/τ.
   sigma_ = density / std::sqrt(NsToSeconds(period_ns));
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("y");
+  y_out_ = DeclareOutputPort("y");
   DeclareDiscreteState(1, period_ns);
   UseRandomStream();
 }
 
 void WhiteNoise::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  out.scalar(0) = c.xd()[0];
+  out.scalar(y_out_) = c.xd()[0];
 }
 
 void WhiteNoise::DiscreteUpdate(const sim::BlockContext&, std::span<double> xd_next,
@@ -39,7 +39,7 @@ RandomWalk::RandomWalk(std::string name, double coefficient, TimeNs period_ns, d
   RequirePeriod(this->name(), period_ns);
   step_sigma_ = coefficient * std::sqrt(NsToSeconds(period_ns));
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("y");
+  y_out_ = DeclareOutputPort("y");
   DeclareDiscreteState(1, period_ns);
   UseRandomStream();
 }
@@ -49,7 +49,7 @@ void RandomWalk::SetInitialState(std::span<double>, std::span<double> xd) const 
 }
 
 void RandomWalk::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  out.scalar(0) = c.xd()[0];
+  out.scalar(y_out_) = c.xd()[0];
 }
 
 void RandomWalk::DiscreteUpdate(const sim::BlockContext& c, std::span<double> xd_next,
@@ -70,13 +70,13 @@ GaussMarkov::GaussMarkov(std::string name, double sigma, double correlation_time
   drive_sigma_ = sigma * std::sqrt(1.0 - phi_ * phi_);
   // xd = [value, started flag].
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("y");
+  y_out_ = DeclareOutputPort("y");
   DeclareDiscreteState(2, period_ns);
   UseRandomStream();
 }
 
 void GaussMarkov::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  out.scalar(0) = c.xd()[0];
+  out.scalar(y_out_) = c.xd()[0];
 }
 
 void GaussMarkov::DiscreteUpdate(const sim::BlockContext& c, std::span<double> xd_next,

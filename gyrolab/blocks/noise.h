@@ -12,7 +12,7 @@
 //   GaussMarkov  first-order Gauss-Markov with standard deviation σ and correlation time T_c,
 //                exact discretisation y_{k+1} = φ y_k + σ√(1−φ²) w_k, φ = exp(−Δt/T_c);
 //                autocorrelation σ² exp(−|τ|/T_c); starts in its stationary distribution.
-// w_k are independent N(0, 1).
+// w_k are independent N(0, 1). Ports: output "y" (size 1); no inputs.
 #include "gyrolab/sim/block.h"
 
 namespace gyrolab::blocks {
@@ -27,6 +27,7 @@ class WhiteNoise final : public sim::Block {
 
  private:
   double sigma_;
+  sim::OutputPort y_out_;
 };
 
 class RandomWalk final : public sim::Block {
@@ -40,6 +41,7 @@ class RandomWalk final : public sim::Block {
  private:
   double step_sigma_;
   double initial_;
+  sim::OutputPort y_out_;
 };
 
 class GaussMarkov final : public sim::Block {
@@ -54,6 +56,7 @@ class GaussMarkov final : public sim::Block {
   double sigma_;
   double phi_;
   double drive_sigma_;
+  sim::OutputPort y_out_;
 };
 
 }  // namespace gyrolab::blocks

@@ -34,9 +34,10 @@ StateSpace::StateSpace(std::string name, Eigen::MatrixXd A, Eigen::MatrixXd B, E
           "D must be outputs × inputs");
   Require(A_.allFinite() && B_.allFinite() && C_.allFinite() && D_.allFinite(), what,
           "matrices must be finite");
-  DeclareInputPort("u", static_cast<int>(B_.cols()), /*feedthrough=*/!D_.isZero(0.0));
+  feedthrough_ = !D_.isZero(0.0);
+  u_in_ = DeclareInputPort("u", static_cast<int>(B_.cols()), feedthrough_);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("y", static_cast<int>(C_.rows()));
+  y_out_ = DeclareOutputPort("y", static_cast<int>(C_.rows()));
   DeclareContinuousState(static_cast<int>(A_.rows()));
   a_ = RowMajor(A_);
   b_ = RowMajor(B_);
@@ -45,13 +46,12 @@ StateSpace::StateSpace(std::string name, Eigen::MatrixXd A, Eigen::MatrixXd B, E
   n_ = static_cast<int>(A_.rows());
   m_ = static_cast<int>(B_.cols());
   p_ = static_cast<int>(C_.rows());
-  feedthrough_ = input_ports()[0].feedthrough;
 }
 
 void StateSpace::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  double* y = out[0].data();
+  double* y = out[y_out_].data();
   const double* x = c.xc();
-  const double* u = feedthrough_ ? c.input(0).data() : nullptr;
+  const double* u = feedthrough_ ? c.input(u_in_).data() : nullptr;
   for (int i = 0; i < p_; ++i) {
     double sum = 0.0;
     for (int j = 0; j < n_; ++j) sum += c_[static_cast<std::size_t>(i * n_ + j)] * x[j];
@@ -64,7 +64,7 @@ void StateSpace::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs
 
 void StateSpace::CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const {
   const double* x = c.xc();
-  const double* u = c.input(0).data();
+  const double* u = c.input(u_in_).data();
   for (int i = 0; i < n_; ++i) {
     double sum = 0.0;
     for (int j = 0; j < n_; ++j) sum += a_[static_cast<std::size_t>(i * n_ + j)] * x[j];

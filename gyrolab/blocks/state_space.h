@@ -1,6 +1,7 @@
 #pragma once
 // StateSpace: ẋ = A x + B u, y = C x + D u (single input, single output or MIMO).
 // Input feedthrough is declared only when D ≠ 0, so strictly proper systems break loops.
+// Ports: input "u" (size = B columns), output "y" (size = C rows).
 // TransferFunctionBlock realises N(s)/D(s) (polynomials in s, descending powers) through
 // core/linear_systems Realize (controllable canonical form); LeadLag is
 // gain·(τ_lead s + 1)/(τ_lag s + 1).
@@ -27,6 +28,8 @@ class StateSpace final : public sim::Block {
   std::vector<double> a_, b_, c_, d_;
   int n_, m_, p_;
   bool feedthrough_;
+  sim::InputPort u_in_;
+  sim::OutputPort y_out_;
 };
 
 // N(s)/D(s), coefficients in descending powers of s ({J, B, K} is J s² + B s + K).

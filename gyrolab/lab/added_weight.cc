@@ -34,31 +34,31 @@ AddedWeightRig::AddedWeightRig(std::string name, const AddedWeightParameters& pa
   W_tc_ = p_.head.geometry.Wobble() * p_.head.geometry.CaseToTable();
   w_ie_n_ = earth::EarthRateNed(p_.head.site.latitude_rad);
   f_n_ = Eigen::Vector3d(0.0, 0.0, -p_.head.site.LocalGravity());
-  DeclareInputPort(kDialAngle, 1);
-  DeclareInputPort(kLoadFactor, 1);
+  dial_angle_in_ = DeclareInputPort(kDialAngle, 1);
+  load_factor_in_ = DeclareInputPort(kLoadFactor, 1);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("w_ib_c", 3);
-  DeclareOutputPort("f_ib_c", 3);
-  DeclareOutputPort("R_nc", 9);
-  DeclareOutputPort("angle", 1);
-  DeclareOutputPort("load_factor", 1);
+  w_ib_c_out_ = DeclareOutputPort("w_ib_c", 3);
+  f_ib_c_out_ = DeclareOutputPort("f_ib_c", 3);
+  R_nc_out_ = DeclareOutputPort("R_nc", 9);
+  angle_out_ = DeclareOutputPort("angle", 1);
+  load_factor_out_ = DeclareOutputPort("load_factor", 1);
 }
 
 void AddedWeightRig::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  const double commanded = c.scalar_input(0);
-  const double n = c.scalar_input(1);
+  const double commanded = c.scalar_input(dial_angle_in_);
+  const double n = c.scalar_input(load_factor_in_);
   if (!(n >= 1.0 && n <= p_.max_load_factor)) {
     throw ParameterError("added-weight rig '" + name() + "': load factor " + std::to_string(n) +
                          " outside [1, " + std::to_string(p_.max_load_factor) +
                          "]: the weights can only add to the pendulum");
   }
   const Eigen::Matrix3d R_nc = R_nt_ * Rz(p_.head.TrueAngle(commanded)) * W_tc_;
-  Eigen::Map<Eigen::Vector3d>(out[0].data()) = R_nc.transpose() * w_ie_n_;
-  Eigen::Map<Eigen::Vector3d>(out[1].data()) =
+  Eigen::Map<Eigen::Vector3d>(out[w_ib_c_out_].data()) = R_nc.transpose() * w_ie_n_;
+  Eigen::Map<Eigen::Vector3d>(out[f_ib_c_out_].data()) =
       n * (1.0 + p_.load_factor_error) * (R_nc.transpose() * f_n_);
-  Eigen::Map<Eigen::Matrix3d>(out[2].data()) = R_nc;
-  out.scalar(3) = commanded;
-  out.scalar(4) = n;
+  Eigen::Map<Eigen::Matrix3d>(out[R_nc_out_].data()) = R_nc;
+  out.scalar(angle_out_) = commanded;
+  out.scalar(load_factor_out_) = n;
 }
 
 }  // namespace gyrolab::lab

@@ -44,6 +44,8 @@ class AddedWeightRig final : public sim::Block {
   AddedWeightParameters p_;
   Eigen::Matrix3d R_nt_, W_tc_;
   Eigen::Vector3d w_ie_n_, f_n_;
+  sim::InputPort dial_angle_in_, load_factor_in_;
+  sim::OutputPort w_ib_c_out_, f_ib_c_out_, R_nc_out_, angle_out_, load_factor_out_;
 };
 
 }  // namespace gyrolab::lab

@@ -57,35 +57,36 @@ Centrifuge::Centrifuge(std::string name, const CentrifugeParameters& parameters)
   axis_n_ = R_nt_.col(2);
   w_ie_n_ = earth::EarthRateNed(p_.site.latitude_rad);
   f_n_ = Eigen::Vector3d(0.0, 0.0, -p_.site.LocalGravity());
-  DeclareInputPort(kRateCommand, 1);
+  rate_command_in_ = DeclareInputPort(kRateCommand, 1);
   DeclareContinuousState(1);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("w_ib_c", 3);
-  DeclareOutputPort("f_ib_c", 3);
-  DeclareOutputPort("R_nc", 9);
-  DeclareOutputPort("angle", 1);
-  DeclareOutputPort("rate", 1);
-  DeclareOutputPort("radius", 1);
+  w_ib_c_out_ = DeclareOutputPort("w_ib_c", 3);
+  f_ib_c_out_ = DeclareOutputPort("f_ib_c", 3);
+  R_nc_out_ = DeclareOutputPort("R_nc", 9);
+  angle_out_ = DeclareOutputPort("angle", 1);
+  rate_out_ = DeclareOutputPort("rate", 1);
+  radius_out_ = DeclareOutputPort("radius", 1);
 }
 
 void Centrifuge::CalcDerivatives(const sim::BlockContext& c, std::span<double> xc_dot) const {
-  xc_dot[0] = p_.TrueRate(c.scalar_input(0));
+  xc_dot[0] = p_.TrueRate(c.scalar_input(rate_command_in_));
 }
 
 void Centrifuge::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
   const double angle = c.xc()[0];
-  const double command = c.scalar_input(0);
+  const double command = c.scalar_input(rate_command_in_);
   const double rate = p_.TrueRate(command);
   const Eigen::Matrix3d R_na = R_nt_ * Rz(angle);
   const Eigen::Matrix3d R_nc = R_na * W_tc_;
   const Eigen::Vector3d a_n =
       -CentripetalAcceleration(rate, p_.radius_m + p_.radius_error_m) * R_na.col(0);
-  Eigen::Map<Eigen::Vector3d>(out[0].data()) = R_nc.transpose() * (w_ie_n_ + rate * axis_n_);
-  Eigen::Map<Eigen::Vector3d>(out[1].data()) = R_nc.transpose() * (a_n + f_n_);
-  Eigen::Map<Eigen::Matrix3d>(out[2].data()) = R_nc;
-  out.scalar(3) = angle;
-  out.scalar(4) = command;
-  out.scalar(5) = p_.radius_m;
+  Eigen::Map<Eigen::Vector3d>(out[w_ib_c_out_].data()) =
+      R_nc.transpose() * (w_ie_n_ + rate * axis_n_);
+  Eigen::Map<Eigen::Vector3d>(out[f_ib_c_out_].data()) = R_nc.transpose() * (a_n + f_n_);
+  Eigen::Map<Eigen::Matrix3d>(out[R_nc_out_].data()) = R_nc;
+  out.scalar(angle_out_) = angle;
+  out.scalar(rate_out_) = command;
+  out.scalar(radius_out_) = p_.radius_m;
 }
 
 }  // namespace gyrolab::lab

@@ -68,6 +68,8 @@ class Centrifuge final : public sim::Block {
   CentrifugeParameters p_;
   Eigen::Matrix3d R_nt_, W_tc_;
   Eigen::Vector3d axis_n_, w_ie_n_, f_n_;
+  sim::InputPort rate_command_in_;
+  sim::OutputPort w_ib_c_out_, f_ib_c_out_, R_nc_out_, angle_out_, rate_out_, radius_out_;
 };
 
 }  // namespace gyrolab::lab

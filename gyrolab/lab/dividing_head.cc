@@ -31,21 +31,21 @@ DividingHead::DividingHead(std::string name, const DividingHeadParameters& param
   W_tc_ = p_.geometry.Wobble() * p_.geometry.CaseToTable();
   w_ie_n_ = earth::EarthRateNed(p_.site.latitude_rad);
   f_n_ = Eigen::Vector3d(0.0, 0.0, -p_.site.LocalGravity());
-  DeclareInputPort(kDialAngle, 1);
+  dial_angle_in_ = DeclareInputPort(kDialAngle, 1);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("w_ib_c", 3);
-  DeclareOutputPort("f_ib_c", 3);
-  DeclareOutputPort("R_nc", 9);
-  DeclareOutputPort("angle", 1);
+  w_ib_c_out_ = DeclareOutputPort("w_ib_c", 3);
+  f_ib_c_out_ = DeclareOutputPort("f_ib_c", 3);
+  R_nc_out_ = DeclareOutputPort("R_nc", 9);
+  angle_out_ = DeclareOutputPort("angle", 1);
 }
 
 void DividingHead::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  const double commanded = c.scalar_input(0);
+  const double commanded = c.scalar_input(dial_angle_in_);
   const Eigen::Matrix3d R_nc = R_nt_ * Rz(p_.TrueAngle(commanded)) * W_tc_;
-  Eigen::Map<Eigen::Vector3d>(out[0].data()) = R_nc.transpose() * w_ie_n_;
-  Eigen::Map<Eigen::Vector3d>(out[1].data()) = R_nc.transpose() * f_n_;
-  Eigen::Map<Eigen::Matrix3d>(out[2].data()) = R_nc;
-  out.scalar(3) = commanded;
+  Eigen::Map<Eigen::Vector3d>(out[w_ib_c_out_].data()) = R_nc.transpose() * w_ie_n_;
+  Eigen::Map<Eigen::Vector3d>(out[f_ib_c_out_].data()) = R_nc.transpose() * f_n_;
+  Eigen::Map<Eigen::Matrix3d>(out[R_nc_out_].data()) = R_nc;
+  out.scalar(angle_out_) = commanded;
 }
 
 }  // namespace gyrolab::lab

@@ -22,6 +22,8 @@ class IntegratingMeter final : public sim::Block {
 
  private:
   double period_s_;
+  sim::InputPort u_in_;
+  sim::OutputPort mean_out_;
 };
 
 }  // namespace gyrolab::lab

@@ -42,27 +42,27 @@ LoadedBeam::LoadedBeam(std::string name, const LoadedBeamParameters& parameters)
   W_tc_ = p_.geometry.Wobble() * p_.geometry.CaseToTable();
   w_ie_n_ = earth::EarthRateNed(p_.site.latitude_rad);
   f_n_ = Eigen::Vector3d(0.0, 0.0, -p_.site.LocalGravity());
-  DeclareInputPort(kLoad, 1);
+  load_kg_in_ = DeclareInputPort(kLoad, 1);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("w_ib_c", 3);
-  DeclareOutputPort("f_ib_c", 3);
-  DeclareOutputPort("R_nc", 9);
-  DeclareOutputPort("load", 1);
-  DeclareOutputPort("slope", 1);
+  w_ib_c_out_ = DeclareOutputPort("w_ib_c", 3);
+  f_ib_c_out_ = DeclareOutputPort("f_ib_c", 3);
+  R_nc_out_ = DeclareOutputPort("R_nc", 9);
+  load_out_ = DeclareOutputPort("load", 1);
+  slope_out_ = DeclareOutputPort("slope", 1);
 }
 
 void LoadedBeam::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  const double m = c.scalar_input(0);
+  const double m = c.scalar_input(load_kg_in_);
   if (!(m >= 0.0 && std::isfinite(m))) {
     throw ParameterError("loaded beam '" + name() + "': tip load " + std::to_string(m) +
                          " kg must be >= 0");
   }
   const Eigen::Matrix3d R_nc = R_nt_ * Rz(p_.base_tilt_rad + p_.Slope(m, true)) * W_tc_;
-  Eigen::Map<Eigen::Vector3d>(out[0].data()) = R_nc.transpose() * w_ie_n_;
-  Eigen::Map<Eigen::Vector3d>(out[1].data()) = R_nc.transpose() * f_n_;
-  Eigen::Map<Eigen::Matrix3d>(out[2].data()) = R_nc;
-  out.scalar(3) = m;
-  out.scalar(4) = p_.Slope(m);
+  Eigen::Map<Eigen::Vector3d>(out[w_ib_c_out_].data()) = R_nc.transpose() * w_ie_n_;
+  Eigen::Map<Eigen::Vector3d>(out[f_ib_c_out_].data()) = R_nc.transpose() * f_n_;
+  Eigen::Map<Eigen::Matrix3d>(out[R_nc_out_].data()) = R_nc;
+  out.scalar(load_out_) = m;
+  out.scalar(slope_out_) = p_.Slope(m);
 }
 
 }  // namespace gyrolab::lab

@@ -49,6 +49,8 @@ class LoadedBeam final : public sim::Block {
   LoadedBeamParameters p_;
   Eigen::Matrix3d R_nt_, W_tc_;
   Eigen::Vector3d w_ie_n_, f_n_;
+  sim::InputPort load_kg_in_;
+  sim::OutputPort w_ib_c_out_, f_ib_c_out_, R_nc_out_, load_out_, slope_out_;
 };
 
 }  // namespace gyrolab::lab

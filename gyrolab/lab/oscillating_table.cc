@@ -40,42 +40,43 @@ OscillatingTable::OscillatingTable(std::string name, const OscillatingTableParam
   axis_s_ = R_sc_ * axis_c_;
   w_ie_n_ = earth::EarthRateNed(p_.site.latitude_rad);
   f_n_ = Eigen::Vector3d(0.0, 0.0, -p_.site.LocalGravity());
-  DeclareInputPort("rate", 1, /*feedthrough=*/true);
-  DeclareInputPort("rate_ramp", 1, false);
-  DeclareInputPort("amplitude", 1, true);
-  DeclareInputPort("frequency", 1, true);
+  rate_in_ = DeclareInputPort("rate", 1, /*feedthrough=*/true);
+  rate_ramp_in_ = DeclareInputPort("rate_ramp", 1, false);
+  amplitude_in_ = DeclareInputPort("amplitude", 1, true);
+  frequency_in_ = DeclareInputPort("frequency", 1, true);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("w_ib_c", 3);
-  DeclareOutputPort("f_ib_c", 3);
-  DeclareOutputPort("R_nc", 9);
-  DeclareOutputPort("encoder_angle");
-  DeclareOutputPort("rate");
+  w_ib_c_out_ = DeclareOutputPort("w_ib_c", 3);
+  f_ib_c_out_ = DeclareOutputPort("f_ib_c", 3);
+  R_nc_out_ = DeclareOutputPort("R_nc", 9);
+  encoder_angle_out_ = DeclareOutputPort("encoder_angle");
+  rate_out_ = DeclareOutputPort("rate");
   DeclareContinuousState(3);  // ψ, φ_r, ρ
 }
 
 OscillatingTable::Motion OscillatingTable::TableMotion(const sim::BlockContext& c) const {
   const double psi = c.xc()[0], phi_r = c.xc()[1], rho = c.xc()[2];
-  const double a = c.scalar_input(kAmplitudeInput) * (1.0 + p_.amplitude_error);
-  const double w = 2.0 * std::numbers::pi * c.scalar_input(kFrequencyInput);
-  return {phi_r + a * std::sin(psi), c.scalar_input(kRateInput) + rho + a * w * std::cos(psi)};
+  const double a = c.scalar_input(amplitude_in_) * (1.0 + p_.amplitude_error);
+  const double w = 2.0 * std::numbers::pi * c.scalar_input(frequency_in_);
+  return {phi_r + a * std::sin(psi), c.scalar_input(rate_in_) + rho + a * w * std::cos(psi)};
 }
 
 void OscillatingTable::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
   const Motion m = TableMotion(c);
   const Eigen::Matrix3d R_nc =
       R_n_stand_ * Eigen::AngleAxisd(m.angle, axis_s_).toRotationMatrix() * R_sc_;
-  Eigen::Map<Eigen::Vector3d>(out[0].data()) = R_nc.transpose() * w_ie_n_ + m.rate * axis_c_;
-  Eigen::Map<Eigen::Vector3d>(out[1].data()) = R_nc.transpose() * f_n_;
-  Eigen::Map<Eigen::Matrix3d>(out[2].data()) = R_nc;
+  Eigen::Map<Eigen::Vector3d>(out[w_ib_c_out_].data()) =
+      R_nc.transpose() * w_ie_n_ + m.rate * axis_c_;
+  Eigen::Map<Eigen::Vector3d>(out[f_ib_c_out_].data()) = R_nc.transpose() * f_n_;
+  Eigen::Map<Eigen::Matrix3d>(out[R_nc_out_].data()) = R_nc;
   const double q = p_.encoder_resolution;
-  out.scalar(3) = q > 0 ? q * std::round(m.angle / q) : m.angle;
-  out.scalar(4) = m.rate;
+  out.scalar(encoder_angle_out_) = q > 0 ? q * std::round(m.angle / q) : m.angle;
+  out.scalar(rate_out_) = m.rate;
 }
 
 void OscillatingTable::CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const {
-  xdot[0] = 2.0 * std::numbers::pi * c.scalar_input(kFrequencyInput);
-  xdot[1] = c.scalar_input(kRateInput) + c.xc()[2];
-  xdot[2] = c.scalar_input(kRampInput);
+  xdot[0] = 2.0 * std::numbers::pi * c.scalar_input(frequency_in_);
+  xdot[1] = c.scalar_input(rate_in_) + c.xc()[2];
+  xdot[2] = c.scalar_input(rate_ramp_in_);
 }
 
 }  // namespace gyrolab::lab

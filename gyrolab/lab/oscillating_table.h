@@ -7,8 +7,9 @@
 //
 //   φ(t) = φ_r(t) + A (1 + ε_A) sin ψ(t),   ψ̇ = 2π f,   φ̇_r = r + ρ(t),   ρ̇ = ramp
 //
-// with commands (root inputs, SI): rate r (rad/s), rate_ramp (rad/s²), amplitude A (rad),
-// frequency f (Hz). The case inputs follow the fixture contract (lab/fixture.h):
+// with commands (root inputs, SI, size 1 each, in this order): rate r (rad/s), rate_ramp
+// (rad/s²), amplitude A (rad), frequency f (Hz). The case inputs follow the fixture contract
+// (lab/fixture.h):
 //
 //   R_nc  = Rz(site azimuth) · Rot(a_s, φ) · R_sc,    a_s = R_sc a_t,  a_t = Exp([δ×]) a_c
 //   w_ib_c = R_ncᵀ ω_ie_n + φ̇ a_t               earth rate through the attitude + table rate
@@ -42,11 +43,6 @@ class OscillatingTable final : public sim::Block {
  public:
   OscillatingTable(std::string name, const OscillatingTableParameters& parameters);
 
-  static constexpr int kRateInput = 0;       // rate, rad/s
-  static constexpr int kRampInput = 1;       // rate_ramp, rad/s²
-  static constexpr int kAmplitudeInput = 2;  // amplitude, rad
-  static constexpr int kFrequencyInput = 3;  // frequency, Hz
-
   void CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const override;
   void CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const override;
 
@@ -60,6 +56,8 @@ class OscillatingTable final : public sim::Block {
   OscillatingTableParameters p_;
   Eigen::Matrix3d R_n_stand_, R_sc_;
   Eigen::Vector3d axis_c_, axis_s_, w_ie_n_, f_n_;
+  sim::InputPort rate_in_, rate_ramp_in_, amplitude_in_, frequency_in_;
+  sim::OutputPort w_ib_c_out_, f_ib_c_out_, R_nc_out_, encoder_angle_out_, rate_out_;
 };
 
 }  // namespace gyrolab::lab

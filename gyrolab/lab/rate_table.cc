@@ -31,14 +31,14 @@ RateTable::RateTable(std::string name, const RateTableParameters& parameters)
   axis_n_ = R_nt_.col(2);
   w_ie_n_ = earth::EarthRateNed(p_.site.latitude_rad);
   f_n_ = Eigen::Vector3d(0.0, 0.0, -p_.site.LocalGravity());
-  DeclareInputPort(kRateCommand, 1);
+  rate_command_in_ = DeclareInputPort(kRateCommand, 1);
   DeclareContinuousState(1);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("w_ib_c", 3);
-  DeclareOutputPort("f_ib_c", 3);
-  DeclareOutputPort("R_nc", 9);
-  DeclareOutputPort("angle", 1);
-  DeclareOutputPort("rate", 1);
+  w_ib_c_out_ = DeclareOutputPort("w_ib_c", 3);
+  f_ib_c_out_ = DeclareOutputPort("f_ib_c", 3);
+  R_nc_out_ = DeclareOutputPort("R_nc", 9);
+  angle_out_ = DeclareOutputPort("angle", 1);
+  rate_out_ = DeclareOutputPort("rate", 1);
 }
 
 void RateTable::SetInitialState(std::span<double> xc, std::span<double> /*xd*/) const {
@@ -50,23 +50,24 @@ double RateTable::TrueRate(double angle, double command) const {
 }
 
 void RateTable::CalcDerivatives(const sim::BlockContext& c, std::span<double> xc_dot) const {
-  xc_dot[0] = TrueRate(c.xc()[0], c.scalar_input(0));
+  xc_dot[0] = TrueRate(c.xc()[0], c.scalar_input(rate_command_in_));
 }
 
 void RateTable::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
   const double angle = c.xc()[0];
-  const double rate = TrueRate(angle, c.scalar_input(0));
+  const double rate = TrueRate(angle, c.scalar_input(rate_command_in_));
   const Eigen::Matrix3d R_nc = R_nt_ * Rz(angle) * W_tc_;
-  Eigen::Map<Eigen::Vector3d>(out[0].data()) = R_nc.transpose() * (w_ie_n_ + rate * axis_n_);
-  Eigen::Map<Eigen::Vector3d>(out[1].data()) = R_nc.transpose() * f_n_;
-  Eigen::Map<Eigen::Matrix3d>(out[2].data()) = R_nc;
+  Eigen::Map<Eigen::Vector3d>(out[w_ib_c_out_].data()) =
+      R_nc.transpose() * (w_ie_n_ + rate * axis_n_);
+  Eigen::Map<Eigen::Vector3d>(out[f_ib_c_out_].data()) = R_nc.transpose() * f_n_;
+  Eigen::Map<Eigen::Matrix3d>(out[R_nc_out_].data()) = R_nc;
   double reading = angle;
   if (p_.encoder_counts_per_rev > 0) {
     const double count = 2.0 * std::numbers::pi / p_.encoder_counts_per_rev;
     reading = std::floor(angle / count) * count;
   }
-  out.scalar(3) = reading;
-  out.scalar(4) = rate;
+  out.scalar(angle_out_) = reading;
+  out.scalar(rate_out_) = rate;
 }
 
 }  // namespace gyrolab::lab

@@ -59,6 +59,8 @@ class RateTable final : public sim::Block {
   RateTableParameters p_;
   Eigen::Matrix3d R_nt_, W_tc_;  // W · R_tc
   Eigen::Vector3d axis_n_, w_ie_n_, f_n_;
+  sim::InputPort rate_command_in_;
+  sim::OutputPort w_ib_c_out_, f_ib_c_out_, R_nc_out_, angle_out_, rate_out_;
 };
 
 }  // namespace gyrolab::lab

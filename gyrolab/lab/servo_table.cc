@@ -10,8 +10,6 @@
 
 namespace gyrolab::lab {
 namespace {
-constexpr int kAttitudeInput = 0;
-constexpr int kPickoffInput = 1;
 constexpr int kLatchedAngle = 9;  // xd = (R_sc column-major, φ₀)
 }  // namespace
 
@@ -55,15 +53,15 @@ ServoTable::ServoTable(std::string name, const ServoTableParameters& parameters)
                 : Eigen::Matrix3d::Identity();
   w_ie_n_ = earth::EarthRateNed(p_.site.latitude_rad);
   f_n_ = Eigen::Vector3d(0.0, 0.0, -p_.site.LocalGravity());
-  DeclareInputPort("case_attitude", 9, /*feedthrough=*/false);
-  DeclareInputPort("pickoff_voltage", 1, /*feedthrough=*/true);
+  case_attitude_in_ = DeclareInputPort("case_attitude", 9, /*feedthrough=*/false);
+  pickoff_voltage_in_ = DeclareInputPort("pickoff_voltage", 1, /*feedthrough=*/true);
   DeclareContinuousState(2);
   DeclareDiscreteState(10, p_.latch_period_ns);
-  DeclareOutputPort("w_ib_c", 3);
-  DeclareOutputPort("f_ib_c", 3);
-  DeclareOutputPort("R_nc", 9);
-  DeclareOutputPort("table_angle", 1);
-  DeclareOutputPort("table_rate", 1);
+  w_ib_c_out_ = DeclareOutputPort("w_ib_c", 3);
+  f_ib_c_out_ = DeclareOutputPort("f_ib_c", 3);
+  R_nc_out_ = DeclareOutputPort("R_nc", 9);
+  table_angle_out_ = DeclareOutputPort("table_angle", 1);
+  table_rate_out_ = DeclareOutputPort("table_rate", 1);
 }
 
 void ServoTable::SetInitialState(std::span<double> xc, std::span<double> xd) const {
@@ -73,7 +71,7 @@ void ServoTable::SetInitialState(std::span<double> xc, std::span<double> xd) con
 }
 
 double ServoTable::TableRate(const sim::BlockContext& c) const {
-  const double v = c.scalar_input(kPickoffInput);
+  const double v = c.scalar_input(pickoff_voltage_in_);
   const double integral = p_.integral_time_s > 0 ? c.xc()[1] / p_.integral_time_s : 0.0;
   return -p_.rate_gain * (v + integral);
 }
@@ -96,21 +94,22 @@ void ServoTable::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs
                                misalignment_;
   // The table turns the case about its own axis (+IA before the misalignment δ).
   const Eigen::Vector3d table_axis_c = misalignment_.transpose() * Eigen::Vector3d::UnitX();
-  Eigen::Map<Eigen::Vector3d>(out[0].data()) = R_nc.transpose() * w_ie_n_ + rate * table_axis_c;
-  Eigen::Map<Eigen::Vector3d>(out[1].data()) = R_nc.transpose() * f_n_;
-  Eigen::Map<Eigen::Matrix3d>(out[2].data()) = R_nc;
-  out.scalar(3) = EncoderReading(relative);
-  out.scalar(4) = rate;
+  Eigen::Map<Eigen::Vector3d>(out[w_ib_c_out_].data()) =
+      R_nc.transpose() * w_ie_n_ + rate * table_axis_c;
+  Eigen::Map<Eigen::Vector3d>(out[f_ib_c_out_].data()) = R_nc.transpose() * f_n_;
+  Eigen::Map<Eigen::Matrix3d>(out[R_nc_out_].data()) = R_nc;
+  out.scalar(table_angle_out_) = EncoderReading(relative);
+  out.scalar(table_rate_out_) = rate;
 }
 
 void ServoTable::CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const {
   xdot[0] = TableRate(c);
-  xdot[1] = c.scalar_input(kPickoffInput);
+  xdot[1] = c.scalar_input(pickoff_voltage_in_);
 }
 
 void ServoTable::DiscreteUpdate(const sim::BlockContext& c, std::span<double> xd_next,
                                 RandomStream* /*random*/) const {
-  const auto commanded = c.input(kAttitudeInput);
+  const auto commanded = c.input(case_attitude_in_);
   bool changed = false;
   for (int i = 0; i < 9; ++i)
     changed = changed || commanded[static_cast<std::size_t>(i)] != c.xd()[i];

@@ -71,6 +71,8 @@ class ServoTable final : public sim::Block {
   Eigen::Matrix3d misalignment_;
   Eigen::Vector3d w_ie_n_;
   Eigen::Vector3d f_n_;
+  sim::InputPort case_attitude_in_, pickoff_voltage_in_;
+  sim::OutputPort w_ib_c_out_, f_ib_c_out_, R_nc_out_, table_angle_out_, table_rate_out_;
 };
 
 }  // namespace gyrolab::lab

@@ -26,6 +26,8 @@ class Shaker final : public sim::Block {
   VibrationProfile profile_;
   Eigen::Matrix3d R_n_table_;
   Eigen::Vector3d w_ie_n_, f_n_;
+  sim::InputPort case_attitude_in_;
+  sim::OutputPort w_ib_c_out_, f_ib_c_out_, R_nc_out_, table_acceleration_out_;
 };
 
 }  // namespace gyrolab::lab

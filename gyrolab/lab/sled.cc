@@ -177,12 +177,12 @@ Sled::Sled(std::string name, const earth::Site& site, const SledParameters& para
   track_n_ = R_nt.col(0);
   w_ie_c_ = R_nc_.transpose() * earth::EarthRateNed(site.latitude_rad);
   gravity_c_ = R_nc_.transpose() * Eigen::Vector3d(0.0, 0.0, -site.LocalGravity());
-  DeclareOutputPort("w_ib_c", 3);
-  DeclareOutputPort("f_ib_c", 3);
-  DeclareOutputPort("R_nc", 9);
-  DeclareOutputPort("track_position");
-  DeclareOutputPort("track_velocity");
-  DeclareOutputPort("track_acceleration");
+  w_ib_c_out_ = DeclareOutputPort("w_ib_c", 3);
+  f_ib_c_out_ = DeclareOutputPort("f_ib_c", 3);
+  R_nc_out_ = DeclareOutputPort("R_nc", 9);
+  track_position_out_ = DeclareOutputPort("track_position");
+  track_velocity_out_ = DeclareOutputPort("track_velocity");
+  track_acceleration_out_ = DeclareOutputPort("track_acceleration");
   DeclareDiscreteState(1, SecondsToNs(parameters.update_period_s));
 }
 
@@ -194,12 +194,13 @@ void Sled::DiscreteUpdate(const sim::BlockContext& c, std::span<double> xd_next,
 void Sled::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
   const double t = c.time_s();
   const double a = c.xd()[0];
-  Eigen::Map<Eigen::Vector3d>(out[0].data()) = w_ie_c_;
-  Eigen::Map<Eigen::Vector3d>(out[1].data()) = a * (R_nc_.transpose() * track_n_) + gravity_c_;
-  Eigen::Map<Eigen::Matrix3d>(out[2].data()) = R_nc_;
-  out.scalar(3) = profile_.Position(t);
-  out.scalar(4) = profile_.Velocity(t);
-  out.scalar(5) = a;
+  Eigen::Map<Eigen::Vector3d>(out[w_ib_c_out_].data()) = w_ie_c_;
+  Eigen::Map<Eigen::Vector3d>(out[f_ib_c_out_].data()) =
+      a * (R_nc_.transpose() * track_n_) + gravity_c_;
+  Eigen::Map<Eigen::Matrix3d>(out[R_nc_out_].data()) = R_nc_;
+  out.scalar(track_position_out_) = profile_.Position(t);
+  out.scalar(track_velocity_out_) = profile_.Velocity(t);
+  out.scalar(track_acceleration_out_) = a;
 }
 
 }  // namespace gyrolab::lab

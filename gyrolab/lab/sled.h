@@ -16,7 +16,8 @@
 // so f_IA = a·cos θ + g·sin θ (f_ib_c includes gravity per mounting). The earth's rotation and
 // the track's curvature are left out of the motion (a straight line on the local level).
 // The acceleration is a discrete state: a(t_k) held over [t_k, t_k + update_period).
-// Outputs: w_ib_c (3), f_ib_c (3), R_nc (9), track_position (m), track_velocity (m/s),
+// No inputs (the run is scripted by its parameters). Outputs: w_ib_c (3), f_ib_c (3),
+// R_nc (9), track_position (m), track_velocity (m/s),
 // track_acceleration (m/s²): truth, exported by Mount as "<name>_track_...".
 #include <cstdint>
 #include <vector>
@@ -104,6 +105,8 @@ class Sled final : public sim::Block {
   SledProfile profile_;
   Eigen::Matrix3d R_nc_;
   Eigen::Vector3d track_n_, w_ie_c_, gravity_c_;
+  sim::OutputPort w_ib_c_out_, f_ib_c_out_, R_nc_out_, track_position_out_, track_velocity_out_,
+      track_acceleration_out_;
 };
 
 }  // namespace gyrolab::lab

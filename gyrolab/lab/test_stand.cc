@@ -27,19 +27,19 @@ TestStand::TestStand(std::string name, const TestStandParameters& parameters)
           : Eigen::Matrix3d::Identity();
   w_ie_n_ = earth::EarthRateNed(site.latitude_rad);
   f_n_ = Eigen::Vector3d(0.0, 0.0, -site.LocalGravity());
-  DeclareInputPort("case_attitude", 9);
+  case_attitude_in_ = DeclareInputPort("case_attitude", 9);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("w_ib_c", 3);
-  DeclareOutputPort("f_ib_c", 3);
-  DeclareOutputPort("R_nc", 9);
+  w_ib_c_out_ = DeclareOutputPort("w_ib_c", 3);
+  f_ib_c_out_ = DeclareOutputPort("f_ib_c", 3);
+  R_nc_out_ = DeclareOutputPort("R_nc", 9);
 }
 
 void TestStand::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  const Eigen::Map<const Eigen::Matrix3d> R_sc(c.input(0).data());
+  const Eigen::Map<const Eigen::Matrix3d> R_sc(c.input(case_attitude_in_).data());
   const Eigen::Matrix3d R_nc = R_n_stand_ * R_sc * misalignment_;
-  Eigen::Map<Eigen::Vector3d>(out[0].data()) = R_nc.transpose() * w_ie_n_;
-  Eigen::Map<Eigen::Vector3d>(out[1].data()) = R_nc.transpose() * f_n_;
-  Eigen::Map<Eigen::Matrix3d>(out[2].data()) = R_nc;
+  Eigen::Map<Eigen::Vector3d>(out[w_ib_c_out_].data()) = R_nc.transpose() * w_ie_n_;
+  Eigen::Map<Eigen::Vector3d>(out[f_ib_c_out_].data()) = R_nc.transpose() * f_n_;
+  Eigen::Map<Eigen::Matrix3d>(out[R_nc_out_].data()) = R_nc;
 }
 
 Eigen::Matrix<double, 9, 1> TestStand::AttitudeCommand(const Eigen::Vector3d& ia,

@@ -38,6 +38,8 @@ class TestStand final : public sim::Block {
   Eigen::Matrix3d misalignment_;
   Eigen::Vector3d w_ie_n_;
   Eigen::Vector3d f_n_;
+  sim::InputPort case_attitude_in_;
+  sim::OutputPort w_ib_c_out_, f_ib_c_out_, R_nc_out_;
 };
 
 }  // namespace gyrolab::lab

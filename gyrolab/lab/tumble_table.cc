@@ -56,33 +56,33 @@ TumbleTable::TumbleTable(std::string name, const TumbleTableParameters& paramete
   ripple_ = parameters.rate_ripple;
   encoder_error_ = parameters.encoder_error;
   encoder_phase_ = parameters.encoder_error_phase;
-  DeclareInputPort("table_rate", 1);
-  DeclareInputPort("table_index", 1);
+  table_rate_in_ = DeclareInputPort("table_rate", 1);
+  table_index_in_ = DeclareInputPort("table_index", 1);
   DeclareContinuousState(1);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("w_ib_c", 3);
-  DeclareOutputPort("f_ib_c", 3);
-  DeclareOutputPort("R_nc", 9);
-  DeclareOutputPort("table_angle", 1);
+  w_ib_c_out_ = DeclareOutputPort("w_ib_c", 3);
+  f_ib_c_out_ = DeclareOutputPort("f_ib_c", 3);
+  R_nc_out_ = DeclareOutputPort("R_nc", 9);
+  table_angle_out_ = DeclareOutputPort("table_angle", 1);
 }
 
 void TumbleTable::CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const {
-  const double theta = c.scalar_input(1) + c.xc()[0];
-  xdot[0] = c.scalar_input(0) * (1.0 + ripple_ * std::sin(theta));
+  const double theta = c.scalar_input(table_index_in_) + c.xc()[0];
+  xdot[0] = c.scalar_input(table_rate_in_) * (1.0 + ripple_ * std::sin(theta));
 }
 
 void TumbleTable::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  const double theta = c.scalar_input(1) + c.xc()[0];
-  const double rate = c.scalar_input(0) * (1.0 + ripple_ * std::sin(theta));
+  const double theta = c.scalar_input(table_index_in_) + c.xc()[0];
+  const double rate = c.scalar_input(table_rate_in_) * (1.0 + ripple_ * std::sin(theta));
   const double ct = std::cos(theta), st = std::sin(theta);
   Eigen::Matrix3d Ry;
   Ry << ct, 0.0, st, 0.0, 1.0, 0.0, -st, 0.0, ct;
   const Eigen::Matrix3d R_nc = R_n0_ * Ry * mount_;
-  Eigen::Map<Eigen::Vector3d>(out[0].data()) =
+  Eigen::Map<Eigen::Vector3d>(out[w_ib_c_out_].data()) =
       R_nc.transpose() * w_ie_n_ + mount_.transpose() * Eigen::Vector3d(0.0, rate, 0.0);
-  Eigen::Map<Eigen::Vector3d>(out[1].data()) = R_nc.transpose() * f_n_;
-  Eigen::Map<Eigen::Matrix3d>(out[2].data()) = R_nc;
-  out.scalar(3) = theta + encoder_error_ * std::sin(theta + encoder_phase_);
+  Eigen::Map<Eigen::Vector3d>(out[f_ib_c_out_].data()) = R_nc.transpose() * f_n_;
+  Eigen::Map<Eigen::Matrix3d>(out[R_nc_out_].data()) = R_nc;
+  out.scalar(table_angle_out_) = theta + encoder_error_ * std::sin(theta + encoder_phase_);
 }
 
 }  // namespace gyrolab::lab

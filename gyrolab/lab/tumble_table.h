@@ -57,6 +57,8 @@ class TumbleTable final : public sim::Block {
   Eigen::Vector3d w_ie_n_;
   Eigen::Vector3d f_n_;
   double ripple_, encoder_error_, encoder_phase_;
+  sim::InputPort table_rate_in_, table_index_in_;
+  sim::OutputPort w_ib_c_out_, f_ib_c_out_, R_nc_out_, table_angle_out_;
 };
 
 }  // namespace gyrolab::lab

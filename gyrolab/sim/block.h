@@ -5,7 +5,9 @@
 // share blocks.
 //
 // A block declares, in its constructor:
-//  - input ports (with a feedthrough flag) and output ports of fixed size;
+//  - input ports (with a feedthrough flag) and output ports of fixed size, keeping the
+//    InputPort / OutputPort handles Declare…Port returns (sim/port.h) as members: CalcOutputs,
+//    CalcDerivatives and DiscreteUpdate reach ports only through them;
 //  - a continuous state x_c of fixed size, evolved by the simulator from CalcDerivatives;
 //  - optionally a discrete state x_d updated every `period` ns on the integer-ns grid
 //    (offset + k·period) by DiscreteUpdate. Random numbers are drawn only there
@@ -13,60 +15,75 @@
 #include <span>
 #include <string>
 
+#include "gyrolab/core/contracts.h"
 #include "gyrolab/core/random.h"
 #include "gyrolab/core/time.h"
+#include "gyrolab/sim/port.h"
 #include "gyrolab/sim/system.h"
 
 namespace gyrolab::sim {
 
-// What a block sees when it is evaluated: time, its own states and its inputs.
+// What a block sees when it is evaluated: time, its own states and its inputs, read through
+// the block's own InputPort handles.
 class BlockContext {
  public:
-  BlockContext(double time_s, TimeNs time_ns, const double* xc, const double* xd,
-               const double* signals, const int* input_offsets, const PortSpec* input_specs)
-      : time_s_(time_s),
+  BlockContext(const System* block, double time_s, TimeNs time_ns, const double* xc,
+               const double* xd, const double* signals, const int* input_offsets)
+      : block_(block),
+        time_s_(time_s),
         time_ns_(time_ns),
         xc_(xc),
         xd_(xd),
         signals_(signals),
-        input_offsets_(input_offsets),
-        input_specs_(input_specs) {}
+        input_offsets_(input_offsets) {}
 
+  // The block being evaluated.
+  const System* block() const { return block_; }
   // Time of this evaluation in seconds (RK stage times lie between grid points).
   double time_s() const { return time_s_; }
   // Time of the last grid point, ns (the discrete-update time inside DiscreteUpdate).
   TimeNs time_ns() const { return time_ns_; }
   const double* xc() const { return xc_; }
   const double* xd() const { return xd_; }
-  std::span<const double> input(int port) const {
-    return {signals_ + input_offsets_[port], static_cast<std::size_t>(input_specs_[port].size)};
+  std::span<const double> input(InputPort port) const {
+    GYROLAB_ASSERT(port.owner() == block_);
+    return {signals_ + input_offsets_[port.index()], static_cast<std::size_t>(port.size())};
   }
-  double scalar_input(int port) const { return signals_[input_offsets_[port]]; }
+  double scalar_input(InputPort port) const {
+    GYROLAB_ASSERT(port.owner() == block_ && port.size() == 1);
+    return signals_[input_offsets_[port.index()]];
+  }
 
  private:
+  const System* block_;
   double time_s_;
   TimeNs time_ns_;
   const double* xc_;
   const double* xd_;
   const double* signals_;
   const int* input_offsets_;
-  const PortSpec* input_specs_;
 };
 
-// Where a block writes its outputs.
+// Where a block writes its outputs, through its own OutputPort handles.
 class BlockOutputs {
  public:
-  BlockOutputs(double* signals, const int* output_offsets, const PortSpec* output_specs)
-      : signals_(signals), output_offsets_(output_offsets), output_specs_(output_specs) {}
-  std::span<double> operator[](int port) const {
-    return {signals_ + output_offsets_[port], static_cast<std::size_t>(output_specs_[port].size)};
+  BlockOutputs(const System* block, double* signals, const int* output_offsets)
+      : block_(block), signals_(signals), output_offsets_(output_offsets) {}
+  // The block being evaluated.
+  const System* block() const { return block_; }
+  std::span<double> operator[](OutputPort port) const {
+    GYROLAB_ASSERT(port.owner() == block_);
+    return {signals_ + output_offsets_[port.index()], static_cast<std::size_t>(port.size())};
   }
-  double& scalar(int port) const { return signals_[output_offsets_[port]]; }
+  double& scalar(OutputPort port) const {
+    GYROLAB_ASSERT(port.owner() == block_ && port.size() == 1);
+    return signals_[output_offsets_[port.index()]];
+  }
 
  private:
+  const System* block_;
   double* signals_;
   const int* output_offsets_;
-  const PortSpec* output_specs_;
 };
 
 class Block : public System {
@@ -93,11 +110,13 @@ class Block : public System {
                               RandomStream* random) const;
 
  protected:
-  int DeclareInputPort(std::string port, int size = 1, bool feedthrough = true) {
-    return AddInputPort(std::move(port), size, feedthrough);
+  // Declares a named port and returns its handle; keep it as a member (set here, in the
+  // constructor) and read or write the port only through it.
+  InputPort DeclareInputPort(std::string port, int size = 1, bool feedthrough = true) {
+    return {this, AddInputPort(std::move(port), size, feedthrough), size};
   }
-  int DeclareOutputPort(std::string port, int size = 1) {
-    return AddOutputPort(std::move(port), size);
+  OutputPort DeclareOutputPort(std::string port, int size = 1) {
+    return {this, AddOutputPort(std::move(port), size), size};
   }
   void DeclareContinuousState(int size);
   void DeclareDiscreteState(int size, TimeNs period_ns, TimeNs offset_ns = 0);

@@ -42,9 +42,9 @@ template <class Evaluation>
 void EvaluateOutputs(const std::vector<Evaluation>& leaves, double time_s, TimeNs grid_ns,
                      const double* xc, const double* xd, double* signals) {
   for (const Evaluation& e : leaves) {
-    const BlockContext context(time_s, grid_ns, xc + e.xc_offset, xd + e.xd_offset, signals,
-                               e.input_offsets, e.input_specs);
-    e.block->CalcOutputs(context, BlockOutputs(signals, e.output_offsets, e.output_specs));
+    const BlockContext context(e.block, time_s, grid_ns, xc + e.xc_offset, xd + e.xd_offset,
+                               signals, e.input_offsets);
+    e.block->CalcOutputs(context, BlockOutputs(e.block, signals, e.output_offsets));
   }
 }
 }  // namespace
@@ -62,8 +62,8 @@ void Diagram::CalcOutputs(double time_s, TimeNs grid_ns, const double* xc, const
 void Diagram::CalcDerivatives(double time_s, TimeNs grid_ns, const double* xc, const double* xd,
                               const double* signals, double* xc_dot) const {
   for (const Evaluation& e : derivatives_) {
-    const BlockContext context(time_s, grid_ns, xc + e.xc_offset, xd + e.xd_offset, signals,
-                               e.input_offsets, e.input_specs);
+    const BlockContext context(e.block, time_s, grid_ns, xc + e.xc_offset, xd + e.xd_offset,
+                               signals, e.input_offsets);
     e.block->CalcDerivatives(
         context, std::span<double>(xc_dot + e.xc_offset, static_cast<std::size_t>(e.xc_size)));
   }
@@ -322,8 +322,6 @@ std::shared_ptr<const Diagram> DiagramBuilder::Build() {
     return Diagram::Evaluation{leaf.block.get(),
                                leaf.input_offsets.data(),
                                leaf.output_offsets.data(),
-                               leaf.block->input_ports().data(),
-                               leaf.block->output_ports().data(),
                                leaf.xc_offset,
                                leaf.xd_offset,
                                leaf.block->continuous_state_size()};

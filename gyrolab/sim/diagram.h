@@ -84,8 +84,6 @@ class Diagram : public System {
     const Block* block;
     const int* input_offsets;
     const int* output_offsets;
-    const PortSpec* input_specs;
-    const PortSpec* output_specs;
     int xc_offset, xd_offset, xc_size;
   };
   std::vector<Evaluation> all_outputs_, continuous_outputs_, derivatives_;

@@ -85,8 +85,8 @@ void Simulator::ProcessEventsAtCurrentTime() {
       if (s.next_ns != now) continue;
       const auto& leaf = diagram_->leaves()[static_cast<std::size_t>(s.leaf)];
       const Block& block = *leaf.block;
-      const BlockContext context(t, now, xc + leaf.xc_offset, xd + leaf.xd_offset, signals,
-                                 leaf.input_offsets.data(), block.input_ports().data());
+      const BlockContext context(&block, t, now, xc + leaf.xc_offset, xd + leaf.xd_offset, signals,
+                                 leaf.input_offsets.data());
       block.DiscreteUpdate(context,
                            std::span<double>(xd_next_.data() + leaf.xd_offset,
                                              static_cast<std::size_t>(block.discrete_state_size())),

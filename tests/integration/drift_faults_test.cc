@@ -27,16 +27,16 @@ constexpr double kCycle = 3600.0;
 class TumblingStand final : public sim::Block {
  public:
   explicit TumblingStand(const earth::Site& site) : Block("stand") {
-    DeclareInputPort("table_rate", 1, /*feedthrough=*/true);
+    table_rate_in_ = DeclareInputPort("table_rate", 1, /*feedthrough=*/true);
     DeclareContinuousState(1);
-    DeclareOutputPort("w_ib_c", 3);
-    DeclareOutputPort("f_ib_c", 3);
-    DeclareOutputPort("R_nc", 9);
+    w_ib_c_out_ = DeclareOutputPort("w_ib_c", 3);
+    f_ib_c_out_ = DeclareOutputPort("f_ib_c", 3);
+    R_nc_out_ = DeclareOutputPort("R_nc", 9);
     w_ie_n_ = earth::EarthRateNed(site.latitude_rad);
     f_n_ = Eigen::Vector3d(0, 0, -site.LocalGravity());
   }
   void CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const override {
-    xdot[0] = c.scalar_input(0);
+    xdot[0] = c.scalar_input(table_rate_in_);
   }
   void CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const override {
     const double theta = c.xc()[0];
@@ -45,14 +45,16 @@ class TumblingStand final : public sim::Block {
         std::cos(theta) * Eigen::Vector3d::UnitY() - std::sin(theta) * Eigen::Vector3d::UnitZ();
     R.col(1) = Eigen::Vector3d::UnitX();
     R.col(2) = R.col(0).cross(R.col(1));
-    Eigen::Map<Eigen::Vector3d>(out[0].data()) =
-        R.transpose() * w_ie_n_ + Eigen::Vector3d(0, c.scalar_input(0), 0);
-    Eigen::Map<Eigen::Vector3d>(out[1].data()) = R.transpose() * f_n_;
-    Eigen::Map<Eigen::Matrix3d>(out[2].data()) = R;
+    Eigen::Map<Eigen::Vector3d>(out[w_ib_c_out_].data()) =
+        R.transpose() * w_ie_n_ + Eigen::Vector3d(0, c.scalar_input(table_rate_in_), 0);
+    Eigen::Map<Eigen::Vector3d>(out[f_ib_c_out_].data()) = R.transpose() * f_n_;
+    Eigen::Map<Eigen::Matrix3d>(out[R_nc_out_].data()) = R;
   }
 
  private:
   Eigen::Vector3d w_ie_n_, f_n_;
+  sim::InputPort table_rate_in_;
+  sim::OutputPort w_ib_c_out_, f_ib_c_out_, R_nc_out_;
 };
 
 instruments::FloatedGyroParameters Gyro() {

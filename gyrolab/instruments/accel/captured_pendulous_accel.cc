@@ -21,26 +21,26 @@ PendulumDynamics::PendulumDynamics(std::string name, const PendulousAccelParamet
   stop_stiffness_ = 100.0 * (p_.ElectricalStiffness() + p_.hinge_spring);
   stop_damping_ = 2.0 * std::sqrt(stop_stiffness_ * p_.pendulum_inertia);
   anisoelastic_ = p_.pendulous_mass * p_.pendulous_mass * p_.compliance_anisotropy;
-  DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
-  DeclareInputPort("f_ib_c", 3, false);
-  DeclareInputPort("coil_torque", 1, false);
-  DeclareInputPort("bias_noise", 1, false);
+  w_ib_c_in_ = DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
+  f_ib_c_in_ = DeclareInputPort("f_ib_c", 3, false);
+  coil_torque_in_ = DeclareInputPort("coil_torque", 1, false);
+  bias_noise_in_ = DeclareInputPort("bias_noise", 1, false);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("theta");
+  theta_out_ = DeclareOutputPort("theta");
   DeclareContinuousState(2);
 }
 
 void PendulumDynamics::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  out.scalar(0) = c.xc()[0];
+  out.scalar(theta_out_) = c.xc()[0];
 }
 
 void PendulumDynamics::CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const {
   const double theta = c.xc()[0];
   const double theta_dot = c.xc()[1];
-  const auto f = c.input(kForceInput);
-  const double e =
-      SensedAcceleration(p_, Eigen::Vector3d(f[0], f[1], f[2]), theta, c.scalar_input(kNoiseInput));
-  double torque = p_.Pendulosity() * e - c.scalar_input(kCoilTorqueInput) - p_.damping * theta_dot -
+  const auto f = c.input(f_ib_c_in_);
+  const double e = SensedAcceleration(p_, Eigen::Vector3d(f[0], f[1], f[2]), theta,
+                                      c.scalar_input(bias_noise_in_));
+  double torque = p_.Pendulosity() * e - c.scalar_input(coil_torque_in_) - p_.damping * theta_dot -
                   p_.hinge_spring * theta;
   // Anisoelastic torque m² (C1 − C2) f_IA f_PA (accel_parameters.h).
   torque += anisoelastic_ * f[0] * f[1];
@@ -57,25 +57,25 @@ AccelPickoff::AccelPickoff(std::string name, const PendulousAccelParameters& par
       gradient_(parameters.pickoff_gradient),
       offset_(parameters.pickoff_null_offset),
       band_(parameters.pickoff_gradient * parameters.ThresholdAngle()) {
-  DeclareInputPort("theta", 1);
+  theta_in_ = DeclareInputPort("theta", 1);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("voltage");
+  voltage_out_ = DeclareOutputPort("voltage");
 }
 
 void AccelPickoff::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  const double v = gradient_ * c.scalar_input(0) + offset_;
-  out.scalar(0) = v > band_ ? v - band_ : (v < -band_ ? v + band_ : 0.0);
+  const double v = gradient_ * c.scalar_input(theta_in_) + offset_;
+  out.scalar(voltage_out_) = v > band_ ? v - band_ : (v < -band_ ? v + band_ : 0.0);
 }
 
 ForceCoil::ForceCoil(std::string name, const PendulousAccelParameters& parameters)
     : Block(std::move(name)), p_(parameters) {
-  DeclareInputPort("current", 1);
+  current_in_ = DeclareInputPort("current", 1);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("torque");
+  torque_out_ = DeclareOutputPort("torque");
 }
 
 void ForceCoil::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  out.scalar(0) = CoilTorque(p_, c.scalar_input(0));
+  out.scalar(torque_out_) = CoilTorque(p_, c.scalar_input(current_in_));
 }
 
 TransferFunction LagLeadNetwork(const PendulousAccelParameters& p) {

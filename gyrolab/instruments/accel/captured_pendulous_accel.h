@@ -45,15 +45,14 @@ namespace gyrolab::instruments {
 class PendulumDynamics final : public sim::Block {
  public:
   PendulumDynamics(std::string name, const PendulousAccelParameters& parameters);
-  static constexpr int kForceInput = 1;
-  static constexpr int kCoilTorqueInput = 2;
-  static constexpr int kNoiseInput = 3;
   void CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const override;
   void CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const override;
 
  private:
   PendulousAccelParameters p_;
   double inv_j_, stop_stiffness_, stop_damping_, anisoelastic_;
+  sim::InputPort w_ib_c_in_, f_ib_c_in_, coil_torque_in_, bias_noise_in_;
+  sim::OutputPort theta_out_;
 };
 
 // Differential-transformer pickoff (demodulated): V = DZ(Q θ + V0), dead band ±Q θ_th.
@@ -64,6 +63,8 @@ class AccelPickoff final : public sim::Block {
 
  private:
   double gradient_, offset_, band_;
+  sim::InputPort theta_in_;
+  sim::OutputPort voltage_out_;
 };
 
 // Permanent-magnet force coil: input current (A), output torque K_T'(1 − ε i) i (N·m).
@@ -74,6 +75,8 @@ class ForceCoil final : public sim::Block {
 
  private:
   PendulousAccelParameters p_;
+  sim::InputPort current_in_;
+  sim::OutputPort torque_out_;
 };
 
 // G(s) of eq 88: (T1 s + 1)(T2 s + 1)/((T3 s + 1)(T4 s + 1)), zero time constants dropped.

@@ -168,21 +168,21 @@ ModelEquationAccelCapture::ModelEquationAccelCapture(std::string name,
                                                      const PendulousAccelParameters& parameters)
     : Block(std::move(name)), p_(parameters) {
   p_.Validate();
-  DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
-  DeclareInputPort("f_ib_c", 3);
-  DeclareInputPort("bias_noise", 1);
+  w_ib_c_in_ = DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
+  f_ib_c_in_ = DeclareInputPort("f_ib_c", 3);
+  bias_noise_in_ = DeclareInputPort("bias_noise", 1);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("torquer_current");
-  DeclareOutputPort("pendulum_angle");
+  torquer_current_out_ = DeclareOutputPort("torquer_current");
+  pendulum_angle_out_ = DeclareOutputPort("pendulum_angle");
 }
 
 void ModelEquationAccelCapture::CalcOutputs(const sim::BlockContext& c,
                                             const sim::BlockOutputs& out) const {
-  const auto f = c.input(1);
+  const auto f = c.input(f_ib_c_in_);
   const StaticCapture s =
-      SolveStaticCapture(p_, Eigen::Vector3d(f[0], f[1], f[2]), c.scalar_input(2));
-  out.scalar(0) = s.current;
-  out.scalar(1) = s.pendulum_angle;
+      SolveStaticCapture(p_, Eigen::Vector3d(f[0], f[1], f[2]), c.scalar_input(bias_noise_in_));
+  out.scalar(torquer_current_out_) = s.current;
+  out.scalar(pendulum_angle_out_) = s.pendulum_angle;
 }
 
 std::shared_ptr<const sim::Diagram> BuildModelEquationAccel(const PendulousAccelParameters& p,

@@ -97,6 +97,8 @@ class ModelEquationAccelCapture final : public sim::Block {
 
  private:
   PendulousAccelParameters p_;
+  sim::InputPort w_ib_c_in_, f_ib_c_in_, bias_noise_in_;
+  sim::OutputPort torquer_current_out_, pendulum_angle_out_;
 };
 
 // Rung 1 as a diagram: inputs w_ib_c (3), f_ib_c (3) in case axes (IA, PA, HA); outputs

@@ -35,29 +35,29 @@ PigaLoop::PigaLoop(std::string name, const PigaParameters& parameters)
   p_.Validate();
   k_a_ = p_.ServoGain();
   d_g_ = p_.GimbalDamping();
-  DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
-  DeclareInputPort("f_ib_c", 3, false);
+  w_ib_c_in_ = DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
+  f_ib_c_in_ = DeclareInputPort("f_ib_c", 3, false);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("gimbal_angle");
-  DeclareOutputPort("gimbal_rate");
-  DeclareOutputPort("float_angle");
-  DeclareOutputPort("velocity");
-  DeclareOutputPort("torquer_current");
+  gimbal_angle_out_ = DeclareOutputPort("gimbal_angle");
+  gimbal_rate_out_ = DeclareOutputPort("gimbal_rate");
+  float_angle_out_ = DeclareOutputPort("float_angle");
+  velocity_out_ = DeclareOutputPort("velocity");
+  torquer_current_out_ = DeclareOutputPort("torquer_current");
   DeclareContinuousState(3);
 }
 
 void PigaLoop::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
   const double* x = c.xc();
-  out.scalar(0) = x[2];
-  out.scalar(1) = x[1];
-  out.scalar(2) = x[0];
-  out.scalar(3) = x[2] / p_.AnglePerVelocity();
-  out.scalar(4) = k_a_ * x[0] / p_.motor_constant;
+  out.scalar(gimbal_angle_out_) = x[2];
+  out.scalar(gimbal_rate_out_) = x[1];
+  out.scalar(float_angle_out_) = x[0];
+  out.scalar(velocity_out_) = x[2] / p_.AnglePerVelocity();
+  out.scalar(torquer_current_out_) = k_a_ * x[0] / p_.motor_constant;
 }
 
 void PigaLoop::CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const {
   const double* x = c.xc();
-  const double w_ia = c.input(0)[0], f_ia = c.input(1)[0];
+  const double w_ia = c.input(w_ib_c_in_)[0], f_ia = c.input(f_ib_c_in_)[0];
   xdot[0] = (p_.pendulosity * f_ia - p_.angular_momentum * (x[1] + w_ia)) / p_.float_damping;
   xdot[1] = (k_a_ * x[0] - d_g_ * x[1]) / p_.gimbal_inertia;
   xdot[2] = x[1];

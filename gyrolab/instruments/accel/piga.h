@@ -13,6 +13,7 @@
 // so the readout (H/(m·l))·Θ lags V by the float's bounded store (B/(m·l))·θ, θ → D_g·ω/K_a.
 // ω/a is the standard second order (m·l/H)·ω_n²/(s² + 2ζω_n s + ω_n²) with
 // ω_n² = K_a·H/(B·J_g), 2ζω_n = D_g/J_g.
+// Inputs: w_ib_c (3), f_ib_c (3), case axes (neither feeds through).
 // Outputs: gimbal_angle Θ (rad), gimbal_rate ω (rad/s), float_angle θ (rad),
 // velocity (H/(m·l))·Θ (m/s, the readout), torquer_current K_a·θ/K_m (A, gimbal motor).
 #include <memory>
@@ -48,6 +49,9 @@ class PigaLoop final : public sim::Block {
  private:
   PigaParameters p_;
   double k_a_, d_g_;
+  sim::InputPort w_ib_c_in_, f_ib_c_in_;
+  sim::OutputPort gimbal_angle_out_, gimbal_rate_out_, float_angle_out_, velocity_out_,
+      torquer_current_out_;
 };
 
 std::shared_ptr<const sim::Diagram> BuildPiga(const PigaParameters& p,

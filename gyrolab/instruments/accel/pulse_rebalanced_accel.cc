@@ -44,16 +44,16 @@ PulseRebalanceLoop::PulseRebalanceLoop(std::string name,
     : Block(std::move(name)), p_(parameters) {
   p_.Validate();
   pulse_rate_ = p_.pulse_weight * p_.clock_hz;
-  DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
-  DeclareInputPort("f_ib_c", 3, false);
+  w_ib_c_in_ = DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
+  f_ib_c_in_ = DeclareInputPort("f_ib_c", 3, false);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("pulse_count");
-  DeclareOutputPort("velocity");
-  DeclareOutputPort("fine_velocity");
-  DeclareOutputPort("stored_velocity");
-  DeclareOutputPort("torquer_current");
-  DeclareOutputPort("sensed_velocity");
-  DeclareOutputPort("ia_velocity");
+  pulse_count_out_ = DeclareOutputPort("pulse_count");
+  velocity_out_ = DeclareOutputPort("velocity");
+  fine_velocity_out_ = DeclareOutputPort("fine_velocity");
+  stored_velocity_out_ = DeclareOutputPort("stored_velocity");
+  torquer_current_out_ = DeclareOutputPort("torquer_current");
+  sensed_velocity_out_ = DeclareOutputPort("sensed_velocity");
+  ia_velocity_out_ = DeclareOutputPort("ia_velocity");
   DeclareContinuousState(3);
   const double period_ns = 1e9 / p_.clock_hz;
   if (std::fabs(period_ns - std::round(period_ns)) > 1e-6) {
@@ -75,17 +75,17 @@ void PulseRebalanceLoop::CalcOutputs(const sim::BlockContext& c,
                                      const sim::BlockOutputs& out) const {
   const double x = c.xc()[0];
   const double n = c.xd()[1];
-  out.scalar(0) = n;
-  out.scalar(1) = n * p_.pulse_weight;
-  out.scalar(2) = n * p_.pulse_weight + x;
-  out.scalar(3) = x;
-  out.scalar(4) = c.xd()[0] * p_.pulse_current;
-  out.scalar(5) = c.xc()[1];
-  out.scalar(6) = c.xc()[2];
+  out.scalar(pulse_count_out_) = n;
+  out.scalar(velocity_out_) = n * p_.pulse_weight;
+  out.scalar(fine_velocity_out_) = n * p_.pulse_weight + x;
+  out.scalar(stored_velocity_out_) = x;
+  out.scalar(torquer_current_out_) = c.xd()[0] * p_.pulse_current;
+  out.scalar(sensed_velocity_out_) = c.xc()[1];
+  out.scalar(ia_velocity_out_) = c.xc()[2];
 }
 
 void PulseRebalanceLoop::CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const {
-  const auto f = c.input(1);
+  const auto f = c.input(f_ib_c_in_);
   const double f_ia = f[0];
   const double a_s = p_.Sensed(f_ia, f[1], f[2]);
   xdot[0] = a_s - c.xd()[0] * pulse_rate_;

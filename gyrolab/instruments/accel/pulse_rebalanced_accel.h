@@ -87,6 +87,9 @@ class PulseRebalanceLoop final : public sim::Block {
  private:
   PulseRebalancedAccelParameters p_;
   double pulse_rate_;  // w·f_c, m/s²
+  sim::InputPort w_ib_c_in_, f_ib_c_in_;
+  sim::OutputPort pulse_count_out_, velocity_out_, fine_velocity_out_, stored_velocity_out_,
+      torquer_current_out_, sensed_velocity_out_, ia_velocity_out_;
 };
 
 std::shared_ptr<const sim::Diagram> BuildPulseRebalancedAccel(

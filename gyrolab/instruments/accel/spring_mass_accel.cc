@@ -65,22 +65,22 @@ SpringMassDynamics::SpringMassDynamics(std::string name,
   p_.Validate();
   stop_stiffness_ = 100.0 * p_.spring;  // ω_s = 10 ω_n
   stop_damping_ = 2.0 * std::sqrt(stop_stiffness_ * p_.mass);
-  DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
-  DeclareInputPort("f_ib_c", 3, false);
+  w_ib_c_in_ = DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
+  f_ib_c_in_ = DeclareInputPort("f_ib_c", 3, false);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("x");
+  x_out_ = DeclareOutputPort("x");
   DeclareContinuousState(2);
 }
 
 void SpringMassDynamics::CalcOutputs(const sim::BlockContext& c,
                                      const sim::BlockOutputs& out) const {
-  out.scalar(0) = c.xc()[0];
+  out.scalar(x_out_) = c.xc()[0];
 }
 
 void SpringMassDynamics::CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const {
   const double x = c.xc()[0];
   const double v = c.xc()[1];
-  double force = p_.mass * c.input(1)[0] - p_.damping * v - p_.spring * x;
+  double force = p_.mass * c.input(f_ib_c_in_)[0] - p_.damping * v - p_.spring * x;
   if (p_.travel_limit > 0.0) {
     const double excess = std::fabs(x) - p_.travel_limit;
     if (excess > 0.0) force -= std::copysign(stop_stiffness_ * excess, x) + stop_damping_ * v;

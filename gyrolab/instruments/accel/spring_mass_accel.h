@@ -51,6 +51,8 @@ class SpringMassDynamics final : public sim::Block {
  private:
   SpringMassAccelParameters p_;
   double stop_stiffness_, stop_damping_;
+  sim::InputPort w_ib_c_in_, f_ib_c_in_;
+  sim::OutputPort x_out_;
 };
 
 // Diagram inputs w_ib_c (3), f_ib_c (3); outputs output_voltage (V, through the threshold

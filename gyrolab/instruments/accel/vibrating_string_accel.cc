@@ -50,15 +50,15 @@ VibratingStrings::VibratingStrings(std::string name,
   p_.Validate();
   // d(f₁ + f₂)/dT_b = f₁/(2T₁) + f₂/(2T₂) ≈ f₀/T₀ at small a: loop gain G·f₀/T₀ = ω_s.
   gain_ = 2.0 * std::numbers::pi * p_.servo_bandwidth_hz * p_.RestTension() / p_.rest_frequency_hz;
-  DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
-  DeclareInputPort("f_ib_c", 3, true);
+  w_ib_c_in_ = DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
+  f_ib_c_in_ = DeclareInputPort("f_ib_c", 3, true);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("f1");
-  DeclareOutputPort("f2");
-  DeclareOutputPort("frequency_difference");
-  DeclareOutputPort("cycle_difference");
-  DeclareOutputPort("velocity");
-  DeclareOutputPort("bias_tension");
+  f1_out_ = DeclareOutputPort("f1");
+  f2_out_ = DeclareOutputPort("f2");
+  frequency_difference_out_ = DeclareOutputPort("frequency_difference");
+  cycle_difference_out_ = DeclareOutputPort("cycle_difference");
+  velocity_out_ = DeclareOutputPort("velocity");
+  bias_tension_out_ = DeclareOutputPort("bias_tension");
   DeclareContinuousState(3);
 }
 
@@ -69,18 +69,18 @@ void VibratingStrings::SetInitialState(std::span<double> xc, std::span<double>) 
 
 void VibratingStrings::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
   double f1 = 0, f2 = 0;
-  p_.Frequencies(c.input(1)[0], c.xc()[0], f1, f2);
-  out.scalar(0) = f1;
-  out.scalar(1) = f2;
-  out.scalar(2) = f1 - f2;
-  out.scalar(3) = std::floor(c.xc()[1]) - std::floor(c.xc()[2]);
-  out.scalar(4) = (c.xc()[1] - c.xc()[2]) * p_.VelocityPerCycle();
-  out.scalar(5) = c.xc()[0];
+  p_.Frequencies(c.input(f_ib_c_in_)[0], c.xc()[0], f1, f2);
+  out.scalar(f1_out_) = f1;
+  out.scalar(f2_out_) = f2;
+  out.scalar(frequency_difference_out_) = f1 - f2;
+  out.scalar(cycle_difference_out_) = std::floor(c.xc()[1]) - std::floor(c.xc()[2]);
+  out.scalar(velocity_out_) = (c.xc()[1] - c.xc()[2]) * p_.VelocityPerCycle();
+  out.scalar(bias_tension_out_) = c.xc()[0];
 }
 
 void VibratingStrings::CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const {
   double f1 = 0, f2 = 0;
-  p_.Frequencies(c.input(1)[0], c.xc()[0], f1, f2);
+  p_.Frequencies(c.input(f_ib_c_in_)[0], c.xc()[0], f1, f2);
   xdot[0] = gain_ * (p_.SumFrequency() - f1 - f2);
   xdot[1] = f1;
   xdot[2] = f2;

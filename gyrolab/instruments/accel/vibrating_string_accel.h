@@ -13,6 +13,7 @@
 //   V = (φ₁ − φ₂)·4δL²S/m  (= ∫ a dt with the servo), the counted cycle difference
 //   ⌊φ₁⌋ − ⌊φ₂⌋ its quantised form (one cycle = 4δL²S/m m/s).
 // Derivation in docs/reference/models/accelerometer-types.md.
+// Inputs: w_ib_c (3, unused), f_ib_c (3, feeds through to the frequencies).
 // Outputs: f1, f2 (Hz), frequency_difference (Hz), cycle_difference (counted cycles),
 // velocity (m/s, from the phases), bias_tension (N).
 #include <memory>
@@ -51,6 +52,9 @@ class VibratingStrings final : public sim::Block {
  private:
   VibratingStringAccelParameters p_;
   double gain_;  // G, N/(Hz·s)
+  sim::InputPort w_ib_c_in_, f_ib_c_in_;
+  sim::OutputPort f1_out_, f2_out_, frequency_difference_out_, cycle_difference_out_, velocity_out_,
+      bias_tension_out_;
 };
 
 std::shared_ptr<const sim::Diagram> BuildVibratingStringAccel(

@@ -7,6 +7,8 @@
 //                                                 toward −OA
 // The amplifier with its compensation network is blocks::MakeLeadLag (A·(τ₁s+1)/(τ₂s+1))
 // followed by blocks::Saturation at the current limit.
+// Ports: MicrosynPickoff input theta (rad), output voltage (V); DcTorquer input current (A),
+// output torque (N·m). All size 1, feeding through.
 #include "gyrolab/sim/block.h"
 
 namespace gyrolab::instruments {
@@ -18,6 +20,8 @@ class MicrosynPickoff final : public sim::Block {
 
  private:
   double gradient_, offset_;
+  sim::InputPort theta_in_;
+  sim::OutputPort voltage_out_;
 };
 
 class DcTorquer final : public sim::Block {
@@ -27,6 +31,8 @@ class DcTorquer final : public sim::Block {
 
  private:
   double scale_, cubic_;
+  sim::InputPort current_in_;
+  sim::OutputPort torque_out_;
 };
 
 }  // namespace gyrolab::instruments

@@ -50,8 +50,8 @@ void DriftFaults::Validate() const {
 DriftFaultsBlock::DriftFaultsBlock(std::string name, const DriftFaults& faults)
     : Block(std::move(name)), f_(faults) {
   f_.Validate();
-  DeclareInputPort("f_ib_c", 3, /*feedthrough=*/false);
-  DeclareOutputPort("fault_drift");
+  f_ib_c_in_ = DeclareInputPort("f_ib_c", 3, /*feedthrough=*/false);
+  fault_drift_out_ = DeclareOutputPort("fault_drift");
   DeclareDiscreteState(kSize, SecondsToNs(f_.update_period_s));
   UseRandomStream();
 }
@@ -85,7 +85,7 @@ void DriftFaultsBlock::CalcOutputs(const sim::BlockContext& c, const sim::BlockO
     const double sign = std::fmod(k, 2.0) == 0.0 ? 1.0 : -1.0;
     drift += sign * fl.drift_per_kelvin * fl.temperature_offset_K * std::exp(-since / fl.decay_s);
   }
-  out.scalar(0) = drift;
+  out.scalar(fault_drift_out_) = drift;
 }
 
 void DriftFaultsBlock::DiscreteUpdate(const sim::BlockContext& c, std::span<double> xd_next,
@@ -93,7 +93,7 @@ void DriftFaultsBlock::DiscreteUpdate(const sim::BlockContext& c, std::span<doub
   const double* x = c.xd();
   const double dt = f_.update_period_s;
   const double t = NsToSeconds(c.time_ns());
-  const std::span<const double> f = c.input(0);
+  const std::span<const double> f = c.input(f_ib_c_in_);
   // Friction: start a stretch with probability rate·dt; redraw every hold_s inside it.
   const FrictionFault& fr = f_.friction;
   const double u = random->Uniform();

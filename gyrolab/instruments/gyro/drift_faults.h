@@ -68,6 +68,8 @@ class DriftFaultsBlock final : public sim::Block {
 
  private:
   DriftFaults f_;
+  sim::InputPort f_ib_c_in_;
+  sim::OutputPort fault_drift_out_;
 };
 
 }  // namespace gyrolab::instruments

@@ -17,28 +17,28 @@ FloatDynamics::FloatDynamics(std::string name, const FloatedGyroParameters& para
   const double w_stop = 2.0 * std::numbers::pi * 200.0;
   stop_stiffness_ = p_.float_inertia * w_stop * w_stop;
   stop_damping_ = 2.0 * p_.float_inertia * w_stop;
-  DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
-  DeclareInputPort("f_ib_c", 3, false);
-  DeclareInputPort("torque", 1, false);
-  DeclareInputPort("random_drift", 1, false);
+  w_ib_c_in_ = DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
+  f_ib_c_in_ = DeclareInputPort("f_ib_c", 3, false);
+  torque_in_ = DeclareInputPort("torque", 1, false);
+  random_drift_in_ = DeclareInputPort("random_drift", 1, false);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("theta");
+  theta_out_ = DeclareOutputPort("theta");
   // Pivot stiction: the anchor a of the elasto-plastic friction as a third state.
   DeclareContinuousState(p_.mechanisms.StictionActive() ? 3 : 2);
 }
 
 void FloatDynamics::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  out.scalar(0) = c.xc()[0];
+  out.scalar(theta_out_) = c.xc()[0];
 }
 
 void FloatDynamics::CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const {
   const double theta = c.xc()[0];
   const double theta_dot = c.xc()[1];
-  const auto w = c.input(kRateInput);
-  const auto f = c.input(kForceInput);
+  const auto w = c.input(w_ib_c_in_);
+  const auto f = c.input(f_ib_c_in_);
   // Gyroscopic input torque H(ω_ia + ω_d + ω_r).
-  const double sensed = w[0] + SystematicDrift(p_, f[0], f[2]) + c.scalar_input(kRandomInput);
-  double torque = h_ * sensed + c.scalar_input(kTorqueInput) - p_.float_damping * theta_dot -
+  const double sensed = w[0] + SystematicDrift(p_, f[0], f[2]) + c.scalar_input(random_drift_in_);
+  double torque = h_ * sensed + c.scalar_input(torque_in_) - p_.float_damping * theta_dot -
                   p_.float_spring * theta + FloatErrorTorque(p_.mechanisms, theta, theta_dot);
   if (p_.mechanisms.StictionActive()) {
     // ȧ = θ̇ while the pivot slides (|θ − a| at the pre-sliding angle, moving outward).

@@ -30,17 +30,14 @@ class FloatDynamics final : public sim::Block {
  public:
   FloatDynamics(std::string name, const FloatedGyroParameters& parameters);
 
-  static constexpr int kRateInput = 0;    // w_ib_c
-  static constexpr int kForceInput = 1;   // f_ib_c
-  static constexpr int kTorqueInput = 2;  // torque
-  static constexpr int kRandomInput = 3;  // random_drift
-
   void CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const override;
   void CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const override;
 
  private:
   FloatedGyroParameters p_;
   double h_, inv_j_, stop_stiffness_, stop_damping_;
+  sim::InputPort w_ib_c_in_, f_ib_c_in_, torque_in_, random_drift_in_;
+  sim::OutputPort theta_out_;
 };
 
 }  // namespace gyrolab::instruments

@@ -14,18 +14,19 @@ ModelEquationCapture::ModelEquationCapture(std::string name,
                                            const FloatedGyroParameters& parameters)
     : Block(std::move(name)), p_(parameters) {
   p_.Validate();
-  DeclareInputPort("w_ib_c", 3);
-  DeclareInputPort("f_ib_c", 3);
-  DeclareInputPort("random_drift", 1);
+  w_ib_c_in_ = DeclareInputPort("w_ib_c", 3);
+  f_ib_c_in_ = DeclareInputPort("f_ib_c", 3);
+  random_drift_in_ = DeclareInputPort("random_drift", 1);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("torquer_current");
+  torquer_current_out_ = DeclareOutputPort("torquer_current");
 }
 
 void ModelEquationCapture::CalcOutputs(const sim::BlockContext& c,
                                        const sim::BlockOutputs& out) const {
-  const Eigen::Map<const Eigen::Vector3d> w(c.input(0).data());
-  const Eigen::Map<const Eigen::Vector3d> f(c.input(1).data());
-  out.scalar(0) = CaptureCurrent(p_, SensedRate(p_, w, f) + c.scalar_input(2));
+  const Eigen::Map<const Eigen::Vector3d> w(c.input(w_ib_c_in_).data());
+  const Eigen::Map<const Eigen::Vector3d> f(c.input(f_ib_c_in_).data());
+  out.scalar(torquer_current_out_) =
+      CaptureCurrent(p_, SensedRate(p_, w, f) + c.scalar_input(random_drift_in_));
 }
 
 std::shared_ptr<const sim::Diagram> BuildModelEquationGyro(const FloatedGyroParameters& p,

@@ -27,6 +27,8 @@ class ModelEquationCapture final : public sim::Block {
 
  private:
   FloatedGyroParameters p_;
+  sim::InputPort w_ib_c_in_, f_ib_c_in_, random_drift_in_;
+  sim::OutputPort torquer_current_out_;
 };
 
 // With `faults` (drift_faults.h) enabled, their drift joins the random drift and is also

@@ -18,24 +18,24 @@ RateGyroGimbal::RateGyroGimbal(std::string name, const RateGyroParameters& param
   const double w_stop = std::max(2.0 * std::numbers::pi * 200.0, 5.0 * p_.NaturalFrequency());
   stop_stiffness_ = p_.gimbal_inertia * w_stop * w_stop;
   stop_damping_ = 2.0 * p_.gimbal_inertia * w_stop;
-  DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
-  DeclareInputPort("f_ib_c", 3, false);
+  w_ib_c_in_ = DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
+  f_ib_c_in_ = DeclareInputPort("f_ib_c", 3, false);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("theta");
-  DeclareOutputPort("theta_dot");
+  theta_out_ = DeclareOutputPort("theta");
+  theta_dot_out_ = DeclareOutputPort("theta_dot");
   DeclareContinuousState(2);
 }
 
 void RateGyroGimbal::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  out.scalar(0) = c.xc()[0];
-  out.scalar(1) = c.xc()[1];
+  out.scalar(theta_out_) = c.xc()[0];
+  out.scalar(theta_dot_out_) = c.xc()[1];
 }
 
 void RateGyroGimbal::CalcDerivatives(const sim::BlockContext& c, std::span<double> xdot) const {
   const double theta = c.xc()[0];
   const double theta_dot = c.xc()[1];
-  const auto w = c.input(0);
-  const auto f = c.input(1);
+  const auto w = c.input(w_ib_c_in_);
+  const auto f = c.input(f_ib_c_in_);
   // Gyroscopic torque H ω_ia plus mass unbalance H (U_s a_i + U_i a_s), U_s = −mu_sa.
   const double sensed = w[0] + p_.mass_unbalance_ia * f[2] - p_.mass_unbalance_sa * f[0];
   double torque = h_ * sensed - p_.damping * theta_dot - p_.spring * theta;
@@ -61,10 +61,10 @@ void RateGyroGimbal::CalcDerivatives(const sim::BlockContext& c, std::span<doubl
 
 RatePickoff::RatePickoff(std::string name, const RateGyroParameters& parameters)
     : Block(std::move(name)), p_(parameters) {
-  DeclareInputPort("theta", 1, /*feedthrough=*/true);
-  DeclareInputPort("noise", 1, true);
+  theta_in_ = DeclareInputPort("theta", 1, /*feedthrough=*/true);
+  noise_in_ = DeclareInputPort("noise", 1, true);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("voltage");
+  voltage_out_ = DeclareOutputPort("voltage");
 }
 
 double RatePickoff::Voltage(const RateGyroParameters& p, double theta) {
@@ -75,7 +75,7 @@ double RatePickoff::Voltage(const RateGyroParameters& p, double theta) {
 }
 
 void RatePickoff::CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const {
-  out.scalar(0) = Voltage(p_, c.scalar_input(0)) + c.scalar_input(1);
+  out.scalar(voltage_out_) = Voltage(p_, c.scalar_input(theta_in_)) + c.scalar_input(noise_in_);
 }
 
 RateSwitchContact::RateSwitchContact(std::string name, const RateSwitchParameters& parameters)
@@ -84,22 +84,22 @@ RateSwitchContact::RateSwitchContact(std::string name, const RateSwitchParameter
       open_angle_(parameters.OpenAngle()),
       load_current_(parameters.load_current_A) {
   parameters.Validate();
-  DeclareInputPort("theta", 1, /*feedthrough=*/false);
+  theta_in_ = DeclareInputPort("theta", 1, /*feedthrough=*/false);
   DeclareTimeInvariantOutputs();
-  DeclareOutputPort("contact");
-  DeclareOutputPort("contact_current");
+  contact_out_ = DeclareOutputPort("contact");
+  contact_current_out_ = DeclareOutputPort("contact_current");
   DeclareDiscreteState(1, SecondsToNs(parameters.sample_period_s));
 }
 
 void RateSwitchContact::CalcOutputs(const sim::BlockContext& c,
                                     const sim::BlockOutputs& out) const {
-  out.scalar(0) = c.xd()[0];
-  out.scalar(1) = c.xd()[0] * load_current_;
+  out.scalar(contact_out_) = c.xd()[0];
+  out.scalar(contact_current_out_) = c.xd()[0] * load_current_;
 }
 
 void RateSwitchContact::DiscreteUpdate(const sim::BlockContext& c, std::span<double> xd_next,
                                        RandomStream*) const {
-  const double angle = std::fabs(c.scalar_input(0));
+  const double angle = std::fabs(c.scalar_input(theta_in_));
   const bool closed = c.xd()[0] > 0.5;
   xd_next[0] = (closed ? angle > open_angle_ : angle >= close_angle_) ? 1.0 : 0.0;
 }

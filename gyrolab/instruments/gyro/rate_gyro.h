@@ -35,6 +35,8 @@ class RateGyroGimbal final : public sim::Block {
  private:
   RateGyroParameters p_;
   double h_, inv_j_, stop_stiffness_, stop_damping_;
+  sim::InputPort w_ib_c_in_, f_ib_c_in_;
+  sim::OutputPort theta_out_, theta_dot_out_;
 };
 
 class RatePickoff final : public sim::Block {
@@ -46,6 +48,8 @@ class RatePickoff final : public sim::Block {
 
  private:
   RateGyroParameters p_;
+  sim::InputPort theta_in_, noise_in_;
+  sim::OutputPort voltage_out_;
 };
 
 class RateSwitchContact final : public sim::Block {
@@ -57,6 +61,8 @@ class RateSwitchContact final : public sim::Block {
 
  private:
   double close_angle_, open_angle_, load_current_;
+  sim::InputPort theta_in_;
+  sim::OutputPort contact_out_, contact_current_out_;
 };
 
 std::shared_ptr<const sim::Diagram> BuildRateGyro(const RateGyroParameters& p,

@@ -24,18 +24,20 @@ constexpr double kS0 = 1.5e-3, kK0 = 6e-5, kM0 = 4e-4, kN0 = -3e-5;
 class ToyAccelerometer final : public sim::Block {
  public:
   explicit ToyAccelerometer(double g) : Block("accel"), g_(g) {
-    DeclareInputPort("w_ib_c", 3);
-    DeclareInputPort("f_ib_c", 3);
+    w_ib_c_in_ = DeclareInputPort("w_ib_c", 3);
+    f_ib_c_in_ = DeclareInputPort("f_ib_c", 3);
     DeclareTimeInvariantOutputs();
-    DeclareOutputPort("torquer_current");
+    torquer_current_out_ = DeclareOutputPort("torquer_current");
   }
   void CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const override {
-    const auto f = c.input(1);
-    out.scalar(0) = kS0 * (kK0 + (f[0] + kM0 * f[1] + kN0 * f[2]) / g_);
+    const auto f = c.input(f_ib_c_in_);
+    out.scalar(torquer_current_out_) = kS0 * (kK0 + (f[0] + kM0 * f[1] + kN0 * f[2]) / g_);
   }
 
  private:
   double g_;
+  sim::InputPort w_ib_c_in_, f_ib_c_in_;
+  sim::OutputPort torquer_current_out_;
 };
 
 records::TestRecord RunOnHead(const Procedure& p, bool about_ia) {

@@ -19,16 +19,20 @@ namespace {
 class RateProbe final : public sim::Block {
  public:
   RateProbe() : Block("probe") {
-    DeclareInputPort("w_ib_c", 3);
-    DeclareInputPort("f_ib_c", 3);
+    w_ib_c_in_ = DeclareInputPort("w_ib_c", 3);
+    f_ib_c_in_ = DeclareInputPort("f_ib_c", 3);
     DeclareTimeInvariantOutputs();
-    DeclareOutputPort("torquer_current");
-    DeclareOutputPort("random_drift");
+    torquer_current_out_ = DeclareOutputPort("torquer_current");
+    random_drift_out_ = DeclareOutputPort("random_drift");
   }
   void CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const override {
-    out.scalar(0) = c.input(0)[0];
-    out.scalar(1) = 0.0;
+    out.scalar(torquer_current_out_) = c.input(w_ib_c_in_)[0];
+    out.scalar(random_drift_out_) = 0.0;
   }
+
+ private:
+  sim::InputPort w_ib_c_in_, f_ib_c_in_;
+  sim::OutputPort torquer_current_out_, random_drift_out_;
 };
 
 TEST(SixPositionRateTest, ListsTheHandbookPositionsInOrder) {
@@ -83,22 +87,26 @@ TEST(Run, RecordsOneSegmentPerPositionWithTheStandsEarthRate) {
 class ToyTable final : public sim::Block {
  public:
   ToyTable() : Block("table") {
-    DeclareInputPort("table_rate", 1);
-    DeclareInputPort("trim", 1);
+    table_rate_in_ = DeclareInputPort("table_rate", 1);
+    trim_in_ = DeclareInputPort("trim", 1);
     DeclareTimeInvariantOutputs();
-    DeclareOutputPort("w_ib_c", 3);
-    DeclareOutputPort("f_ib_c", 3);
-    DeclareOutputPort("R_nc", 9);
-    DeclareOutputPort("measured_rate", 1);
+    w_ib_c_out_ = DeclareOutputPort("w_ib_c", 3);
+    f_ib_c_out_ = DeclareOutputPort("f_ib_c", 3);
+    R_nc_out_ = DeclareOutputPort("R_nc", 9);
+    measured_rate_out_ = DeclareOutputPort("measured_rate", 1);
   }
   void CalcOutputs(const sim::BlockContext& c, const sim::BlockOutputs& out) const override {
-    const double rate = c.scalar_input(0) + c.scalar_input(1);
-    for (int k = 0; k < 3; ++k) out[0][static_cast<std::size_t>(k)] = 0.0;
-    out[0][0] = rate;
-    for (double& v : out[1]) v = 0.0;
-    for (std::size_t k = 0; k < 9; ++k) out[2][k] = (k % 4 == 0) ? 1.0 : 0.0;
-    out.scalar(3) = rate;
+    const double rate = c.scalar_input(table_rate_in_) + c.scalar_input(trim_in_);
+    for (int k = 0; k < 3; ++k) out[w_ib_c_out_][static_cast<std::size_t>(k)] = 0.0;
+    out[w_ib_c_out_][0] = rate;
+    for (double& v : out[f_ib_c_out_]) v = 0.0;
+    for (std::size_t k = 0; k < 9; ++k) out[R_nc_out_][k] = (k % 4 == 0) ? 1.0 : 0.0;
+    out.scalar(measured_rate_out_) = rate;
   }
+
+ private:
+  sim::InputPort table_rate_in_, trim_in_;
+  sim::OutputPort w_ib_c_out_, f_ib_c_out_, R_nc_out_, measured_rate_out_;
 };
 
 // Feeds the table a constant 0.25 rad/s trim and reads 0.5 as "torquer_current"; no
@@ -106,16 +114,20 @@ class ToyTable final : public sim::Block {
 class TrimSource final : public sim::Block {
  public:
   TrimSource() : Block("probe") {
-    DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
-    DeclareInputPort("f_ib_c", 3, /*feedthrough=*/false);
+    w_ib_c_in_ = DeclareInputPort("w_ib_c", 3, /*feedthrough=*/false);
+    f_ib_c_in_ = DeclareInputPort("f_ib_c", 3, /*feedthrough=*/false);
     DeclareTimeInvariantOutputs();
-    DeclareOutputPort("torquer_current");
-    DeclareOutputPort("trim");
+    torquer_current_out_ = DeclareOutputPort("torquer_current");
+    trim_out_ = DeclareOutputPort("trim");
   }
   void CalcOutputs(const sim::BlockContext&, const sim::BlockOutputs& out) const override {
-    out.scalar(0) = 0.5;
-    out.scalar(1) = 0.25;
+    out.scalar(torquer_current_out_) = 0.5;
+    out.scalar(trim_out_) = 0.25;
   }
+
+ private:
+  sim::InputPort w_ib_c_in_, f_ib_c_in_;
+  sim::OutputPort torquer_current_out_, trim_out_;
 };
 
 Procedure RateSteps(const std::vector<double>& rates) {

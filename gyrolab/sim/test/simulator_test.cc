@@ -13,77 +13,87 @@ namespace {
 class ConstantSource final : public Block {
  public:
   ConstantSource(std::string name, double value) : Block(std::move(name)), value_(value) {
-    DeclareOutputPort("y");
+    y_out_ = DeclareOutputPort("y");
   }
   void CalcOutputs(const BlockContext&, const BlockOutputs& out) const override {
-    out.scalar(0) = value_;
+    out.scalar(y_out_) = value_;
   }
 
  private:
   double value_;
+  OutputPort y_out_;
 };
 
 class Ramp final : public Block {
  public:
   explicit Ramp(std::string name, double nan_after = 1e300)
       : Block(std::move(name)), nan_after_(nan_after) {
-    DeclareOutputPort("y");
+    y_out_ = DeclareOutputPort("y");
   }
   void CalcOutputs(const BlockContext& c, const BlockOutputs& out) const override {
-    out.scalar(0) = c.time_s() > nan_after_ ? std::nan("") : c.time_s();
+    out.scalar(y_out_) = c.time_s() > nan_after_ ? std::nan("") : c.time_s();
   }
 
  private:
   double nan_after_;
+  OutputPort y_out_;
 };
 
 class Scale final : public Block {
  public:
   Scale(std::string name, double k, int size = 1) : Block(std::move(name)), k_(k) {
-    DeclareInputPort("u", size);
-    DeclareOutputPort("y", size);
+    u_in_ = DeclareInputPort("u", size);
+    y_out_ = DeclareOutputPort("y", size);
   }
   void CalcOutputs(const BlockContext& c, const BlockOutputs& out) const override {
-    auto u = c.input(0);
-    for (std::size_t i = 0; i < u.size(); ++i) out[0][i] = k_ * u[i];
+    auto u = c.input(u_in_);
+    for (std::size_t i = 0; i < u.size(); ++i) out[y_out_][i] = k_ * u[i];
   }
 
  private:
   double k_;
+  InputPort u_in_;
+  OutputPort y_out_;
 };
 
 class Integrate final : public Block {
  public:
   Integrate(std::string name, double x0 = 0.0) : Block(std::move(name)), x0_(x0) {
-    DeclareInputPort("u", 1, /*feedthrough=*/false);
-    DeclareOutputPort("y");
+    u_in_ = DeclareInputPort("u", 1, /*feedthrough=*/false);
+    y_out_ = DeclareOutputPort("y");
     DeclareContinuousState(1);
   }
   void SetInitialState(std::span<double> xc, std::span<double>) const override { xc[0] = x0_; }
   void CalcOutputs(const BlockContext& c, const BlockOutputs& out) const override {
-    out.scalar(0) = c.xc()[0];
+    out.scalar(y_out_) = c.xc()[0];
   }
   void CalcDerivatives(const BlockContext& c, std::span<double> xdot) const override {
-    xdot[0] = c.scalar_input(0);
+    xdot[0] = c.scalar_input(u_in_);
   }
 
  private:
   double x0_;
+  InputPort u_in_;
+  OutputPort y_out_;
 };
 
 class Hold final : public Block {
  public:
   Hold(std::string name, TimeNs period) : Block(std::move(name)) {
-    DeclareInputPort("u", 1, false);
-    DeclareOutputPort("y");
+    u_in_ = DeclareInputPort("u", 1, false);
+    y_out_ = DeclareOutputPort("y");
     DeclareDiscreteState(1, period);
   }
   void CalcOutputs(const BlockContext& c, const BlockOutputs& out) const override {
-    out.scalar(0) = c.xd()[0];
+    out.scalar(y_out_) = c.xd()[0];
   }
   void DiscreteUpdate(const BlockContext& c, std::span<double> next, RandomStream*) const override {
-    next[0] = c.scalar_input(0);
+    next[0] = c.scalar_input(u_in_);
   }
+
+ private:
+  InputPort u_in_;
+  OutputPort y_out_;
 };
 
 // ẍ = −ω² x as two integrators and a gain: x(t) = cos ωt.

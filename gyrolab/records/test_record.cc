@@ -5,6 +5,8 @@
 #include <set>
 #include <string>
 
+#include <Eigen/Geometry>  // cross()
+
 #include "gyrolab/core/error.h"
 
 namespace gyrolab::records {
@@ -44,6 +46,9 @@ void CheckChannels(const TestRecord& record, const std::vector<Channel>& channel
 }
 
 }  // namespace
+
+// Spin reference axis sa = ia × oa (IEEE Std 528 right-handed IA, OA, SRA triad).
+Eigen::Vector3d GyroOrientation::sa_n() const { return ia_n.cross(oa_n); }
 
 std::size_t TestRecord::sample_count() const {
   if (!time_s.empty() || readouts.empty()) return time_s.size();

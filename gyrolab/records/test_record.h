@@ -13,7 +13,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>  // cross() in GyroOrientation::sa_n()
 
 #include "gyrolab/earth/site.h"
 
@@ -31,7 +30,7 @@ struct Channel {
 struct GyroOrientation {
   Eigen::Vector3d ia_n = Eigen::Vector3d::UnitX();
   Eigen::Vector3d oa_n = Eigen::Vector3d::UnitZ();
-  Eigen::Vector3d sa_n() const { return ia_n.cross(oa_n); }
+  Eigen::Vector3d sa_n() const;  // ia_n × oa_n (test_record.cc: keeps Eigen/Geometry out)
 };
 
 // A labelled stretch of samples [begin, end) recorded in one test condition.

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <toml++/toml.h>
+
 #include "gyrolab/core/error.h"
 
 namespace gyrolab::scenario {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <toml++/toml.h>
+#include <toml++/impl/forward_declarations.h>  // toml::table, toml::node; .cc files include toml.h
 
 namespace gyrolab::scenario {
 

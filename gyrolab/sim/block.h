@@ -13,9 +13,13 @@
 #include <span>
 #include <string>
 
-#include "gyrolab/core/random.h"
 #include "gyrolab/core/time.h"
 #include "gyrolab/sim/system.h"
+
+namespace gyrolab {
+// Declared only: blocks that draw include gyrolab/core/random.h (keeps pcg out of every block).
+class RandomStream;
+}  // namespace gyrolab
 
 namespace gyrolab::sim {
 

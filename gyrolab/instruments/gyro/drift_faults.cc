@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "gyrolab/core/contracts.h"
+#include "gyrolab/core/random.h"
 
 namespace gyrolab::instruments {
 namespace {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "gyrolab/core/contracts.h"
+#include "gyrolab/core/random.h"
 
 namespace gyrolab::instruments {
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include "gyrolab/core/error.h"
 

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"

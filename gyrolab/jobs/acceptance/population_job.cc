@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"

@@ -5,6 +5,7 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <Eigen/Geometry>  // cross()
 
 #include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_rate.h"

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Geometry>  // cross()
+
 #include "gyrolab/core/constants.h"
 #include "gyrolab/core/second_order.h"
 #include "gyrolab/core/units.h"

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>  // cross()
 
 #include "gyrolab/core/error.h"
 

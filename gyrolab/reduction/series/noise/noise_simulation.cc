@@ -7,6 +7,7 @@
 #include <string>
 
 #include "gyrolab/core/contracts.h"
+#include "gyrolab/core/random.h"
 #include "gyrolab/reduction/series/noise/noise_model.h"
 
 namespace gyrolab::reduction::noise {

@@ -14,6 +14,8 @@ option(GYROLAB_BUILD_TESTS "Build the test suite" ON)
 option(GYROLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(GYROLAB_UNITY_BUILD "Compile each module in batches of files (faster from a clean tree)" ON)
 set(GYROLAB_UNITY_BATCH 16 CACHE STRING "Files per unity batch")
+set(GYROLAB_TEST_OPTIMIZE -O1 CACHE STRING
+  "Optimisation flag for test and benchmark programs in optimised builds (empty: as the library)")
 option(GYROLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(GYROLAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror)

@@ -18,5 +18,9 @@ add_executable(gyrolab gyrolab/main.cc gyrolab/command_run.cc gyrolab/command_re
   gyrolab/series_options.cc gyrolab/output.cc
 )
 target_compile_options(gyrolab PRIVATE ${GYROLAB_WARNINGS})
+# Every command file includes CLI11 (header-only, ~20 s per file at -O3): two batches of 12
+# parse it and emit its inline functions twice instead of 24 times, and keep both cores busy.
+set_target_properties(gyrolab PROPERTIES UNITY_BUILD ${GYROLAB_UNITY_BUILD}
+                                         UNITY_BUILD_BATCH_SIZE 12)
 target_link_libraries(gyrolab PRIVATE gyrolab::jobs CLI11::CLI11 fmt::fmt)
 set_target_properties(gyrolab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,4 +1,5 @@
-# Google Benchmark programs for the hot paths. Run: build/release/bench/gyrolab_bench
+# Google Benchmark programs for the hot paths. Build: cmake --preset bench && cmake --build
+# --preset bench; run: build/release/bench/gyrolab_bench
 add_executable(gyrolab_bench gyro_simulation_bench.cc six_position_job_bench.cc parse_bench.cc
   allan_bench.cc
   stream_bench.cc

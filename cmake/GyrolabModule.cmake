@@ -1,3 +1,16 @@
+# gyrolab_test_build_settings(<target>): how a test program is compiled. In optimised builds
+# its files are compiled at GYROLAB_TEST_OPTIMIZE (-O1 by default) instead of -O3: the tests
+# spend their time in the library, which keeps the build's level. x86-64 without -mfma gives
+# the same IEEE results at every -O level (no -ffast-math, no contraction), so no figure
+# depends on it. Test files are not batched (UNITY_BUILD): many define the same file-local
+# helpers (kG, Shipped(), Find(), ...), which a batch would have to rename first.
+function(gyrolab_test_build_settings target)
+  if(GYROLAB_TEST_OPTIMIZE)
+    target_compile_options(${target} PRIVATE
+      $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:${GYROLAB_TEST_OPTIMIZE}>)
+  endif()
+endfunction()
+
 # gyrolab_module(NAME <name> DEPS <gyrolab modules> EXTERNAL <targets> SYSTEM_INCLUDES <dirs>
 #                TEST_DEPS <gyrolab modules the unit tests use besides the module>)
 # One static library per folder gyrolab/<name>: every .cc file directly in the folder and in
@@ -39,6 +52,7 @@ function(gyrolab_module)
     if(tests)
       add_executable(${target}_test ${tests})
       target_compile_options(${target}_test PRIVATE ${GYROLAB_WARNINGS})
+      gyrolab_test_build_settings(${target}_test)
       target_link_libraries(${target}_test PRIVATE ${target} GTest::gtest_main GTest::gmock)
       foreach(dep IN LISTS M_TEST_DEPS)
         target_link_libraries(${target}_test PRIVATE gyrolab::${dep})

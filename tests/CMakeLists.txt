@@ -2,6 +2,7 @@
 add_executable(gyrolab_integration_test integration/six_position_round_trip_test.cc
                                         integration/drift_faults_test.cc)
 target_compile_options(gyrolab_integration_test PRIVATE ${GYROLAB_WARNINGS})
+gyrolab_test_build_settings(gyrolab_integration_test)
 target_link_libraries(gyrolab_integration_test PRIVATE gyrolab::jobs GTest::gtest_main)
 gtest_discover_tests(gyrolab_integration_test DISCOVERY_TIMEOUT 60)
 

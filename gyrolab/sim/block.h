@@ -16,10 +16,14 @@
 #include <string>
 
 #include "gyrolab/core/contracts.h"
-#include "gyrolab/core/random.h"
 #include "gyrolab/core/time.h"
 #include "gyrolab/sim/port.h"
 #include "gyrolab/sim/system.h"
+
+namespace gyrolab {
+// Declared only: blocks that draw include gyrolab/core/random.h (keeps pcg out of every block).
+class RandomStream;
+}  // namespace gyrolab
 
 namespace gyrolab::sim {
 

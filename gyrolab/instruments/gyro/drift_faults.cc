@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "gyrolab/core/contracts.h"
+#include "gyrolab/core/random.h"
 #include "gyrolab/core/units.h"
 
 namespace gyrolab::instruments {

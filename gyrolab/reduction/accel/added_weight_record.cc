@@ -10,7 +10,7 @@
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
-#include "gyrolab/reduction/gyro/six_position_rate.h"
+#include "gyrolab/reduction/common/segment_means.h"
 
 namespace gyrolab::reduction::accel {
 

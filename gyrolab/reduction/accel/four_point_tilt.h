@@ -41,7 +41,7 @@
 #include "gyrolab/core/units.h"
 #include "gyrolab/records/test_record.h"
 #include "gyrolab/reduction/common/estimate.h"
-#include "gyrolab/reduction/gyro/six_position_rate.h"
+#include "gyrolab/reduction/common/segment_means.h"
 
 namespace gyrolab::reduction {
 

@@ -14,7 +14,8 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/reduction/accel/model_fit.h"
-#include "gyrolab/reduction/gyro/six_position_rate.h"
+#include "gyrolab/reduction/common/least_squares.h"
+#include "gyrolab/reduction/common/segment_means.h"
 
 namespace gyrolab::reduction::accel {
 namespace {
@@ -122,7 +123,7 @@ LinearityResult ReduceIndependent(const std::vector<TiltPoint>& points, double g
     X(static_cast<Eigen::Index>(k), 1) = std::sin(points[k].angle_rad);
     y[static_cast<Eigen::Index>(k)] = points[k].current_A;
   }
-  const Eigen::VectorXd line = X.colPivHouseholderQr().solve(y);
+  const Eigen::VectorXd line = SolveLeastSquaresByQr(X, y);
 
   double best_a = -1, best_b = -1;
   for (std::size_t k = 0; k < n; ++k) {

@@ -13,6 +13,7 @@
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/reduction/common/least_squares.h"
 
 namespace gyrolab::reduction::accel {
 namespace {
@@ -165,22 +166,19 @@ LinearFit FitLinear(const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
                       where, name, n, how_to_fix));
     }
   }
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(scaled);
   const Eigen::VectorXd yw = w.asDiagonal() * y;
-  const Eigen::VectorXd z = qr.solve(yw);
-  const Eigen::MatrixXd R = qr.matrixR().topLeftCorner(p, p).triangularView<Eigen::Upper>();
-  const Eigen::MatrixXd Rinv =
-      R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(p, p));
-  const Eigen::MatrixXd P = qr.colsPermutation();
-  Eigen::MatrixXd cov_z = P * Rinv * Rinv.transpose() * P.transpose();
-  fit.parameters = z.cwiseQuotient(norm);
+  const LinearLeastSquaresFit ls =
+      SolveLinearLeastSquares(Xw, yw, LeastSquaresMethod::kColumnScaledQr);
+  fit.parameters = ls.x;
   fit.residuals = y - X * fit.parameters;
   fit.degrees_of_freedom = static_cast<int>(n - p);
   fit.chi_square = fit.residuals.cwiseProduct(w).squaredNorm();
+  // Weighted: the σ_k are known; unweighted: s² = χ²/dof.
+  double variance = 1.0;
   if (fit.unweighted) {
-    cov_z *= fit.degrees_of_freedom > 0 ? fit.chi_square / fit.degrees_of_freedom : kNaN;
+    variance = fit.degrees_of_freedom > 0 ? fit.chi_square / fit.degrees_of_freedom : kNaN;
   }
-  fit.covariance = norm.cwiseInverse().asDiagonal() * cov_z * norm.cwiseInverse().asDiagonal();
+  fit.covariance = ls.Covariance(variance);
   return fit;
 }
 

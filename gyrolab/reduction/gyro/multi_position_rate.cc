@@ -15,6 +15,7 @@
 #include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_constants.h"
 #include "gyrolab/earth/earth_rate.h"
+#include "gyrolab/reduction/common/least_squares.h"
 #include "gyrolab/reduction/gyro/rate_test_notes.h"
 
 namespace gyrolab::reduction {
@@ -169,38 +170,28 @@ MultiPositionRateResult ReduceMultiPositionRateTest(const records::TestRecord& r
 
   // Weighted least squares on unit-norm columns: M y = J_w, x = y / ‖column‖ (M = scaled).
   const Eigen::Index p = static_cast<Eigen::Index>(kept.size());
-  Eigen::MatrixXd scaled(rows, p);
-  Eigen::VectorXd column_norm(p);
-  for (Eigen::Index c = 0; c < p; ++c) {
-    column_norm[c] = weighted_design.col(kept[static_cast<std::size_t>(c)]).norm();
-    scaled.col(c) = weighted_design.col(kept[static_cast<std::size_t>(c)]) / column_norm[c];
-  }
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(scaled);
-  const Eigen::VectorXd y = qr.solve(weighted_J);
-  // (MᵀM)⁻¹ = P R⁻¹ R⁻ᵀ Pᵀ from the QR factors.
-  const Eigen::MatrixXd R_factor = qr.matrixR().topLeftCorner(p, p).triangularView<Eigen::Upper>();
-  const Eigen::MatrixXd R_inverse =
-      R_factor.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(p, p));
-  const Eigen::MatrixXd permutation = qr.colsPermutation();
-  Eigen::MatrixXd cov_y = permutation * R_inverse * R_inverse.transpose() * permutation.transpose();
+  Eigen::MatrixXd weighted_kept(rows, p);
+  for (Eigen::Index c = 0; c < p; ++c)
+    weighted_kept.col(c) = weighted_design.col(kept[static_cast<std::size_t>(c)]);
+  const LinearLeastSquaresFit fit =
+      SolveLinearLeastSquares(weighted_kept, weighted_J, LeastSquaresMethod::kColumnScaledQr);
 
   // Residuals, χ² and degrees of freedom.
-  Eigen::VectorXd x_kept = y.cwiseQuotient(column_norm);
+  const Eigen::VectorXd& x_kept = fit.x;
   Eigen::MatrixXd design_kept(rows, p);
   for (Eigen::Index c = 0; c < p; ++c)
     design_kept.col(c) = design.col(kept[static_cast<std::size_t>(c)]);
   const Eigen::VectorXd residual = J - design_kept * x_kept;
   result.degrees_of_freedom = static_cast<int>(rows - p);
+  double variance = 1.0;  // weighted: the σ_k are known
   if (weighted) {
     result.chi_square = residual.cwiseQuotient(sigma).squaredNorm();
   } else {
     result.chi_square = kNaN;
-    const double variance =
+    variance =
         result.degrees_of_freedom > 0 ? residual.squaredNorm() / result.degrees_of_freedom : kNaN;
-    cov_y *= variance;
   }
-  const Eigen::MatrixXd cov_kept =
-      column_norm.cwiseInverse().asDiagonal() * cov_y * column_norm.cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd cov_kept = fit.Covariance(variance);
 
   // Full parameter vector and covariance (dropped terms fixed at 0, no covariance).
   Eigen::Matrix<double, kParameters, 1> x = Eigen::Matrix<double, kParameters, 1>::Zero();

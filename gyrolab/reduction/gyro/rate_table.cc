@@ -12,6 +12,8 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_rate.h"
+#include "gyrolab/reduction/common/least_squares.h"
+#include "gyrolab/reduction/common/segment_means.h"
 
 namespace gyrolab::reduction {
 namespace {
@@ -51,14 +53,8 @@ std::vector<SegmentMean> SegmentMeans(const records::TestRecord& record,
     SegmentMean m;
     m.position = s.position;
     m.series = series;
-    double sum_i = 0, sum_r = 0;
-    for (std::size_t k = s.begin; k < s.end; ++k) {
-      sum_i += current[k];
-      sum_r += rate[k];
-    }
-    const double n = static_cast<double>(s.end - s.begin);
-    m.current = sum_i / n;
-    m.table_rate = sum_r / n;
+    m.current = MeanOfSegment(current, s);
+    m.table_rate = MeanOfSegment(rate, s);
     m.input_rate = m.table_rate + w_ie_n.dot(s.orientation.ia_n);
     means.push_back(m);
   }
@@ -72,14 +68,13 @@ struct LineFit {
   double s = 0.0;
 };
 LineFit Fit(const Eigen::MatrixXd& A, const Eigen::VectorXd& y) {
+  const LinearLeastSquaresFit fit =
+      SolveLinearLeastSquares(A, y, LeastSquaresMethod::kQrWithNormalInverse);
   LineFit f;
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
-  f.x = qr.solve(y);
-  const double rss = (y - A * f.x).squaredNorm();
-  const auto dof = A.rows() - A.cols();
-  f.s = dof > 0 ? std::sqrt(rss / static_cast<double>(dof)) : kNaN;
-  const Eigen::MatrixXd ata_inv = (A.transpose() * A).inverse();
-  f.covariance = (dof > 0 ? f.s * f.s : kNaN) * ata_inv;
+  f.x = fit.x;
+  const bool has_dof = fit.degrees_of_freedom > 0;
+  f.s = has_dof ? std::sqrt(fit.ResidualVariance()) : kNaN;
+  f.covariance = fit.Covariance(has_dof ? f.s * f.s : kNaN);
   return f;
 }
 

@@ -27,7 +27,6 @@
 // Not modelled: the S (anisoelastic) term, which is zero in all six positions (each has IA or SA
 // horizontal); misalignment of the stand and of the gyro axes; a stand azimuth offset
 // (site.azimuth_rad is not applied: segment orientations are taken as true NED).
-#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -36,6 +35,7 @@
 #include "gyrolab/core/figure.h"
 #include "gyrolab/records/test_record.h"
 #include "gyrolab/reduction/common/estimate.h"
+#include "gyrolab/reduction/common/segment_means.h"
 
 namespace gyrolab::reduction {
 
@@ -49,32 +49,6 @@ struct SixPositionRateOptions {
   // Throws ParameterError when current_channel is empty or batches < 2.
   void Validate() const;
 };
-
-// One position's (segment's) capture current: mean and its uncertainty.
-struct PositionMean {
-  int position = 0;           // handbook position number (0 when the segment has none)
-  std::size_t samples = 0;    // samples in the segment
-  double mean_current_A = 0;  // J, A: sample mean of the segment
-  double std_current_A = 0;   // sample standard deviation (n − 1), A; NaN for one sample
-  double uncertainty_A = 0;   // standard uncertainty of the mean, A (batch means); NaN for one
-  std::string label;          // the segment's label
-};
-
-// Mean current of `segment` (samples [begin, end) of `current_A`, amperes) with its standard
-// uncertainty by the method of batch means: the samples are split into `batches` contiguous
-// batches of (nearly) equal size m_k, and
-//   u²(J̄) = B/(B − 1) · Σ_k (m_k/n)² (b_k − J̄)²      (= s²(b)/B for equal batches)
-// with b_k the batch means and B = batches. For batches much longer than the correlation time
-// of the noise (e.g. Gauss-Markov drift) the batch means are nearly independent and u is right
-// where σ/√n would be too small. Appends to `quality_flags` when the segment has fewer than
-// 2·batches samples (then u = σ/√n, which assumes uncorrelated samples), when it has one
-// sample (u = NaN), or when the lag-1 autocorrelation of the batch means exceeds
-// −1/B + 2.5/√B (the white-noise mean plus 2.5 standard deviations: batches too short for the
-// drift's correlation time, u too small).
-// Throws ReductionError when the segment has no samples or a non-finite sample.
-PositionMean MeanCurrentOfSegment(const std::vector<double>& current_A,
-                                  const records::Segment& segment, int batches,
-                                  std::vector<std::string>& quality_flags);
 
 struct SixPositionRateResult {
   Estimate K;      // torquer scale factor, rad/s per A (eq 53)

@@ -9,6 +9,7 @@
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/reduction/common/least_squares.h"
 
 namespace gyrolab::reduction {
 namespace {
@@ -163,7 +164,7 @@ TorquerLinearityResult ReduceTorquerLinearity(const records::TestRecord& record,
   Eigen::MatrixXd L(n, 2);
   L.col(0).setOnes();
   L.col(1) = -i;
-  const Eigen::Vector2d line = L.colPivHouseholderQr().solve(y);
+  const Eigen::Vector2d line = SolveLeastSquaresByQr(L, y);
   result.K_bsl = line(1);
   const double full_scale = std::fabs(result.K_bsl) * max_step;
   result.nonlinearity = (y - L * line).cwiseAbs().maxCoeff() / full_scale;

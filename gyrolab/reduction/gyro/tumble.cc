@@ -12,7 +12,8 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_constants.h"
-#include "gyrolab/reduction/gyro/six_position_rate.h"
+#include "gyrolab/reduction/common/least_squares.h"
+#include "gyrolab/reduction/common/segment_means.h"
 
 namespace gyrolab::reduction {
 namespace {
@@ -78,15 +79,15 @@ RevolutionFit FitRevolution(const records::TestRecord& record, const records::Se
     Row(mid, options.integrating_readout ? step : 0.0, harmonics, X, j);
     Y(j) = y[segment.begin + js];
   }
-  const Eigen::MatrixXd XtX = X.transpose() * X;
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(XtX);
+  const LinearLeastSquaresFit ls =
+      SolveLinearLeastSquares(X, Y, LeastSquaresMethod::kNormalEquationsLdlt);
   RevolutionFit fit;
-  fit.c = ldlt.solve(X.transpose() * Y);
+  fit.c = ls.x;
   // Long-run residual variance from batch means: with B batches of m_k samples, the m_k b_k²
   // have expectation σ²_eff each, less the p degrees of freedom the fit took (the regressors
   // are nearly constant over a batch): σ²_eff = Σ m_k b_k² / (B − p). For noise correlated
   // over less than a batch, σ²_eff is its long-run variance (2π × the PSD at low frequency).
-  const Eigen::VectorXd residual = Y - X * fit.c;
+  const Eigen::VectorXd& residual = ls.residuals;
   const Eigen::Index B = std::min<Eigen::Index>(options.batches, n / 2);
   if (B < p + 3) {
     throw InputError(
@@ -105,7 +106,7 @@ RevolutionFit FitRevolution(const records::TestRecord& record, const records::Se
   }
   const double var = sum / static_cast<double>(B - p);
   (void)flags;
-  fit.cov = var * ldlt.solve(Eigen::MatrixXd::Identity(p, p));
+  fit.cov = ls.Covariance(var);
   fit.direction = theta.back() > theta.front() ? 1 : -1;
   return fit;
 }

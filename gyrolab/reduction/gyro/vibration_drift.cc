@@ -8,6 +8,7 @@
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/reduction/common/segment_means.h"
 
 namespace gyrolab::reduction {
 namespace {
@@ -59,11 +60,6 @@ VibrationDriftResult ReduceVibrationDrift(const records::TestRecord& record,
     const Estimate i = BatchMean(current, s.begin, s.end, o.batches);
     return Estimate{o.scale_factor * i.value, o.scale_factor * i.uncertainty};
   };
-  auto mean_of = [](const std::vector<double>& v, const records::Segment& s) {
-    double sum = 0;
-    for (std::size_t k = s.begin; k < s.end; ++k) sum += v[k];
-    return sum / static_cast<double>(s.end - s.begin);
-  };
 
   const records::Segment* ref = nullptr;
   for (const auto& s : record.segments)
@@ -76,7 +72,7 @@ VibrationDriftResult ReduceVibrationDrift(const records::TestRecord& record,
   }
   VibrationDriftResult res;
   res.reference_drift = segment_drift(*ref);
-  const double q_ref = mean_of(product, *ref);
+  const double q_ref = MeanOfSegment(product, *ref);
   // The drift's σ floor: 1e-15 rad/s (2e-10 °/h) keeps the weights finite for noise-free runs.
   constexpr double kFloor = 1e-15;
   auto weight = [&](const Estimate& e) {
@@ -92,7 +88,7 @@ VibrationDriftResult ReduceVibrationDrift(const records::TestRecord& record,
     VibrationDriftLevel level;
     level.position = s.position;
     level.label = s.label;
-    level.level = mean_of(product, s) - q_ref;
+    level.level = MeanOfSegment(product, s) - q_ref;
     double sai = 0, sas = 0;
     for (std::size_t k = s.begin; k < s.end; ++k) {
       sai += ai[k] * ai[k];

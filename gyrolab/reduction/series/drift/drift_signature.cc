@@ -9,6 +9,7 @@
 
 #include "gyrolab/core/contracts.h"
 #include "gyrolab/core/error.h"
+#include "gyrolab/reduction/common/least_squares.h"
 
 namespace gyrolab::reduction::drift {
 namespace {
@@ -34,7 +35,7 @@ double RobustSigma(const std::vector<double>& v) {
 Eigen::VectorXd Fit(const Eigen::MatrixXd& X, std::span<const double> y,
                     std::vector<double>& residual) {
   const Eigen::Map<const Eigen::VectorXd> Y(y.data(), static_cast<Eigen::Index>(y.size()));
-  const Eigen::VectorXd beta = X.colPivHouseholderQr().solve(Y);
+  const Eigen::VectorXd beta = SolveLeastSquaresByQr(X, Y);
   const Eigen::VectorXd r = Y - X * beta;
   residual.assign(r.data(), r.data() + r.size());
   return beta;

@@ -30,7 +30,8 @@ ALLOWED = {
     "report": {"core", "records", "reduction", "io"},
 }
 # Unit tests (test/ folders) may also use these modules, to build their inputs.
-TEST_ALLOWED = {"io": {"reduction"}}
+# reduction's tests draw noise records with known coefficients (blocks/noise/rate_noise.h).
+TEST_ALLOWED = {"io": {"reduction"}, "reduction": {"blocks"}}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]gyrolab/([a-z_]+)/')
 
 

@@ -20,13 +20,13 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "gyrolab/blocks/noise/rate_noise.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/unit_names.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/io/atomic_file.h"
 #include "gyrolab/io/hdf5_series.h"
 #include "gyrolab/io/json_output.h"
-#include "gyrolab/reduction/series/noise/noise_simulation.h"
 #include "output.h"
 #include "progress.h"
 
@@ -144,7 +144,7 @@ int RunSimulateNoise(const SimulateCli& o) {
 
   // Coefficients in SI of the rate unit (rad/s or m/s², see noise_model.h), and the injected
   // figures in the units `gyrolab allan --fit` reports them in.
-  reduction::noise::NoiseSpec spec;
+  NoiseSpec spec;
   Figures figures;
   double bias_si = 0.0;
   if (gyro) {
@@ -201,7 +201,7 @@ int RunSimulateNoise(const SimulateCli& o) {
   Progress progress("simulate-noise");  // on a terminal only
   progress.Show(fmt::format("simulating {} samples", o.samples));
   std::vector<double> samples =
-      reduction::noise::SimulateRateNoise(spec, o.samples, dt, static_cast<std::uint64_t>(o.seed));
+      blocks::SimulateRateNoise(spec, o.samples, dt, static_cast<std::uint64_t>(o.seed));
   // SI rate → the declared unit (rate: y/unit; increment: y Δt/unit).
   const double factor = (increments ? dt : 1.0) / unit->si;
   for (double& y : samples) y = (y + bias_si) * factor;

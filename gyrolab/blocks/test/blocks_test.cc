@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/blocks/basic.h"
-#include "gyrolab/blocks/noise.h"
+#include "gyrolab/blocks/noise/noise_blocks.h"
 #include "gyrolab/blocks/state_space.h"
 #include "gyrolab/core/linear_systems.h"
 #include "gyrolab/sim/simulator.h"

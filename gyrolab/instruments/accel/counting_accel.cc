@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "gyrolab/blocks/basic.h"
-#include "gyrolab/blocks/noise.h"
+#include "gyrolab/blocks/noise/noise_blocks.h"
 #include "gyrolab/core/error.h"
 
 namespace gyrolab::instruments {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "gyrolab/blocks/noise/gauss_markov.h"
 #include "gyrolab/core/contracts.h"
 
 namespace gyrolab::instruments {
@@ -17,8 +18,10 @@ ModelEquationSampler::ModelEquationSampler(const FloatedGyroParameters& paramete
           "ModelEquationSampler sample period", "must be > 0 s");
   gain_ = p_.AngularMomentum() / p_.torquer_scale_factor;
   white_sigma_ = p_.angle_random_walk / std::sqrt(sample_period_s);
-  phi_ = std::exp(-sample_period_s / p_.markov_correlation_time);
-  drive_sigma_ = p_.markov_sigma * std::sqrt(1.0 - phi_ * phi_);
+  const blocks::GaussMarkovStep markov =
+      blocks::DiscretiseGaussMarkov(p_.markov_sigma, p_.markov_correlation_time, sample_period_s);
+  phi_ = markov.phi;
+  drive_sigma_ = markov.drive_sigma;
   if (p_.turn_on_bias_sigma > 0) {
     RandomStream turn_on(seed, path + "/turn_on_bias");
     turn_on_bias_ = p_.turn_on_bias_sigma * turn_on.Gaussian();

@@ -1,7 +1,7 @@
 #include "gyrolab/instruments/gyro/open_loop_gyro.h"
 
 #include "gyrolab/blocks/basic.h"
-#include "gyrolab/blocks/noise.h"
+#include "gyrolab/blocks/noise/noise_blocks.h"
 #include "gyrolab/core/time.h"
 #include "gyrolab/instruments/electronics/pickoff.h"
 #include "gyrolab/instruments/gyro/float_dynamics.h"

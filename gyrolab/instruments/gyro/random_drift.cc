@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "gyrolab/blocks/basic.h"
-#include "gyrolab/blocks/noise.h"
+#include "gyrolab/blocks/noise/noise_blocks.h"
 
 namespace gyrolab::instruments {
 

@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "gyrolab/blocks/basic.h"
-#include "gyrolab/blocks/noise.h"
+#include "gyrolab/blocks/noise/noise_blocks.h"
 #include "gyrolab/core/time.h"
 
 namespace gyrolab::instruments {

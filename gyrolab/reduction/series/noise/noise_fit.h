@@ -149,7 +149,7 @@ double ModelAvar(std::span<const ModelTerm> model, double tau_s);
 //   Q: Q² δ(h);  N: −N²|h|/2;  B: (B²/2π) h² ln|h|;  K: K²|h|³/12;
 //   Gauss-Markov: −σ²T_c²(|h|/T_c − 1 + e^{−|h|/T_c}).
 // The quantization error is taken as uniform (independent rounding errors, see
-// noise_simulation.h), so its fourth cumulant κ4 = −(6/5) Q⁴ adds κ4 Σ_k A_i(k) A_j(k) with
+// blocks/noise/rate_noise.h), so its fourth cumulant κ4 = −(6/5) Q⁴ adds κ4 Σ_k A_i(k) A_j(k) with
 // A_i(k) = Σ_p α_p² [0 ≤ k − p m_i < M_i]. Its diagonal is var(σ̂²_i) = 2σ⁴/ν_i, the exact ν of the
 // mixture. Exact for Q, N, K, the Gauss-Markov term and the ramp: lag sums of up to 4096 lags are
 // summed directly, longer ones by 8-point Gauss-Legendre between their kinks (relative error ~1/(12

@@ -191,4 +191,12 @@ double CosineIntegral(double x) {
   return -h.real();
 }
 
+double FlickerApproximationAvar(const FlickerApproximation& flicker, double tau_s) {
+  double avar = AngleRandomWalkAvar(flicker.tail_angle_random_walk, tau_s);
+  for (const GaussMarkovSpec& c : flicker.components) {
+    avar += GaussMarkovAvar(c.sigma, c.correlation_time_s, tau_s);
+  }
+  return avar;
+}
+
 }  // namespace gyrolab::reduction::noise

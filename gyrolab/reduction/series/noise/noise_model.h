@@ -32,6 +32,8 @@
 // definition.
 #include <string_view>
 
+#include "gyrolab/core/noise_spec.h"
+
 namespace gyrolab::reduction::noise {
 
 // The noise terms of the model σ²(τ) = Σ_j c_j g_j(τ), with the coefficient c_j = Q², N², B²,
@@ -95,6 +97,11 @@ double RateRampAvar(double R, double tau_s);
 // Σ_{n≥3} (−1)^{n+1} (2^n − 4) a^{n−1} / (2 n!), a = τ/T_c, for a ≤ 1 (the closed form
 // cancels there). σ_m in u, T_c and τ in s.
 double GaussMarkovAvar(double sigma, double correlation_time_s, double tau_s);
+
+// The exact Allan variance of the Gauss-Markov approximation of bias instability that the
+// noise generator draws (ApproximateFlicker, core/noise_spec.h):
+//   σ²(τ) = Σ_i GaussMarkovAvar(σ_i, T_i, τ) + N_tail²/τ.
+double FlickerApproximationAvar(const FlickerApproximation& flicker, double tau_s);
 
 // Sinusoidal rate Ω0 sin(2π f0 t + φ), averaged over the phase φ (IEEE 952 C.1.7):
 //   σ²(τ) = Ω0² [sin²(π f0 τ) / (π f0 τ)]².

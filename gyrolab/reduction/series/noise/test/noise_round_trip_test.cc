@@ -9,14 +9,16 @@
 
 #include <gtest/gtest.h>
 
+#include "gyrolab/blocks/noise/rate_noise.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/reduction/series/noise/noise_fit.h"
 #include "gyrolab/reduction/series/noise/noise_model.h"
-#include "gyrolab/reduction/series/noise/noise_simulation.h"
 #include "gyrolab/reduction/series/noise/test/allan_test_helper.h"
 
 namespace gyrolab::reduction::noise {
 namespace {
+
+using blocks::SimulateRateNoise;
 
 namespace u = gyrolab::units;
 using testing::OctaveOverlappingAvar;

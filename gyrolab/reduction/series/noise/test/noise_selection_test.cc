@@ -16,12 +16,14 @@
 
 #include <gtest/gtest.h>
 
+#include "gyrolab/blocks/noise/rate_noise.h"
 #include "gyrolab/reduction/series/noise/noise_fit.h"
-#include "gyrolab/reduction/series/noise/noise_simulation.h"
 #include "gyrolab/reduction/series/noise/test/allan_test_helper.h"
 
 namespace gyrolab::reduction::noise {
 namespace {
+
+using blocks::SimulateRateNoise;
 
 using testing::OctaveOverlappingAvar;
 

@@ -1,5 +1,5 @@
-// Tests of the noise generators (noise_simulation.h): each term's simulated Allan variance is
-// its closed form at every octave, the flicker approximation sits on the bias-instability floor,
+// Tests of the noise generators (blocks/noise/rate_noise.h): each term's simulated Allan variance
+// is its closed form at every octave, the flicker approximation sits on the bias-instability floor,
 // quantization rounds the angle, and records are reproducible.
 #include <cmath>
 #include <functional>
@@ -9,15 +9,17 @@
 
 #include <gtest/gtest.h>
 
+#include "gyrolab/blocks/noise/rate_noise.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/random.h"
 #include "gyrolab/reduction/series/noise/noise_fit.h"
 #include "gyrolab/reduction/series/noise/noise_model.h"
-#include "gyrolab/reduction/series/noise/noise_simulation.h"
 #include "gyrolab/reduction/series/noise/test/allan_test_helper.h"
 
 namespace gyrolab::reduction::noise {
 namespace {
+
+using blocks::SimulateRateNoise;
 
 using testing::OctaveOverlappingAvar;
 

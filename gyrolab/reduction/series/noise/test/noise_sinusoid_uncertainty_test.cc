@@ -10,13 +10,15 @@
 #include <gtest/gtest.h>
 #include <boost/math/distributions/chi_squared.hpp>
 
+#include "gyrolab/blocks/noise/rate_noise.h"
 #include "gyrolab/reduction/series/noise/noise_fit.h"
 #include "gyrolab/reduction/series/noise/noise_model.h"
-#include "gyrolab/reduction/series/noise/noise_simulation.h"
 #include "gyrolab/reduction/series/noise/test/allan_test_helper.h"
 
 namespace gyrolab::reduction::noise {
 namespace {
+
+using blocks::SimulateRateNoise;
 
 using testing::OctaveOverlappingAvar;
 

@@ -1,12 +1,13 @@
-#include "gyrolab/blocks/noise.h"
+#include "gyrolab/blocks/noise/noise_blocks.h"
 
 #include <cmath>
 
+#include "gyrolab/blocks/noise/gauss_markov.h"
 #include "gyrolab/core/contracts.h"
 
 namespace gyrolab::blocks {
 namespace {
-void RequirePeriod(const std::string& name, TimeNs period_ns) {
+void RequireNoisePeriod(const std::string& name, TimeNs period_ns) {
   Require(period_ns > 0, name + ".period", "must be > 0 ns");
 }
 }  // namespace
@@ -14,7 +15,7 @@ void RequirePeriod(const std::string& name, TimeNs period_ns) {
 WhiteNoise::WhiteNoise(std::string name, double density, TimeNs period_ns)
     : Block(std::move(name)) {
   Require(density >= 0 && std::isfinite(density), this->name() + ".density", "must be >= 0");
-  RequirePeriod(this->name(), period_ns);
+  RequireNoisePeriod(this->name(), period_ns);
   // σ_held = N/√Δt so that the mean over τ has variance N²/τ.
   sigma_ = density / std::sqrt(NsToSeconds(period_ns));
   DeclareTimeInvariantOutputs();
@@ -36,7 +37,7 @@ RandomWalk::RandomWalk(std::string name, double coefficient, TimeNs period_ns, d
     : Block(std::move(name)), initial_(initial) {
   Require(coefficient >= 0 && std::isfinite(coefficient), this->name() + ".coefficient",
           "must be >= 0");
-  RequirePeriod(this->name(), period_ns);
+  RequireNoisePeriod(this->name(), period_ns);
   step_sigma_ = coefficient * std::sqrt(NsToSeconds(period_ns));
   DeclareTimeInvariantOutputs();
   DeclareOutputPort("y");
@@ -65,9 +66,11 @@ GaussMarkov::GaussMarkov(std::string name, double sigma, double correlation_time
   Require(sigma >= 0 && std::isfinite(sigma), this->name() + ".sigma", "must be >= 0");
   Require(correlation_time_s > 0 && std::isfinite(correlation_time_s),
           this->name() + ".correlation_time", "must be > 0 s");
-  RequirePeriod(this->name(), period_ns);
-  phi_ = std::exp(-NsToSeconds(period_ns) / correlation_time_s);
-  drive_sigma_ = sigma * std::sqrt(1.0 - phi_ * phi_);
+  RequireNoisePeriod(this->name(), period_ns);
+  const GaussMarkovStep step =
+      DiscretiseGaussMarkov(sigma, correlation_time_s, NsToSeconds(period_ns));
+  phi_ = step.phi;
+  drive_sigma_ = step.drive_sigma;
   // xd = [value, started flag].
   DeclareTimeInvariantOutputs();
   DeclareOutputPort("y");

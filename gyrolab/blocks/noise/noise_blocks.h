@@ -10,7 +10,8 @@
 //   RandomWalk   y_{k+1} = y_k + K·√Δt·w_k.  K per √s (rate random walk in rad/s/√s when y is a
 //                rate). Allan meaning σ_A(τ) = K·√(τ/3).
 //   GaussMarkov  first-order Gauss-Markov with standard deviation σ and correlation time T_c,
-//                exact discretisation y_{k+1} = φ y_k + σ√(1−φ²) w_k, φ = exp(−Δt/T_c);
+//                exact discretisation y_{k+1} = φ y_k + σ√(1−φ²) w_k, φ = exp(−Δt/T_c)
+//                (DiscretiseGaussMarkov, gauss_markov.h);
 //                autocorrelation σ² exp(−|τ|/T_c); starts in its stationary distribution.
 // w_k are independent N(0, 1).
 #include "gyrolab/sim/block.h"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -179,27 +180,43 @@ AnalysisInput LoadAnalysisInput(const std::string& path, const SeriesReadOptions
   return in;
 }
 
-PhaseIntegrator::PhaseIntegrator(DataKind kind, double input_si, double tau0_s)
+PhaseIntegrator::PhaseIntegrator(DataKind kind, double input_si, double tau0_s, std::string source)
     : integrates_(kind != DataKind::kAngle && kind != DataKind::kPhase),
       rate_type_(kind == DataKind::kRate || kind == DataKind::kSpecificForce ||
                  kind == DataKind::kFrequency),
       si_(input_si),
-      tau0_s_(tau0_s) {}
+      tau0_s_(tau0_s),
+      source_(std::move(source)) {}
+
+void PhaseIntegrator::RejectSample(std::size_t index, double value) const {
+  throw InputError(fmt::format(
+      "{}: sample {} = {} is not finite, or beyond ±{:g} in SI, where the variances overflow; "
+      "check --format, --scale and --units",
+      source_, index, value, kMaxAnalysableSi));
+}
 
 void PhaseIntegrator::Convert(std::span<double> v) {
+  const std::size_t first = converted_;
+  converted_ += v.size();
   if (!integrates_) {
-    for (double& x : v) x *= si_;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      const double x = v[k] * si_;
+      if (!(std::fabs(x) <= kMaxAnalysableSi)) RejectSample(first + k, v[k]);
+      v[k] = x;
+    }
     return;
   }
   // Neumaier-compensated running sum: x_{k+1} = x_k + a_k with the rounding error of every
   // add carried, so x keeps its digits over 1e9 samples.
   double sum = sum_, c = compensation_;
-  for (double& x : v) {
-    const double a = rate_type_ ? (x * si_) * tau0_s_ : x * si_;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const double s = v[k] * si_;
+    if (!(std::fabs(s) <= kMaxAnalysableSi)) RejectSample(first + k, v[k]);
+    const double a = rate_type_ ? s * tau0_s_ : s;
     const double t = sum + a;
     c += std::fabs(sum) >= std::fabs(a) ? (sum - t) + a : (a - t) + sum;
     sum = t;
-    x = sum + c;
+    v[k] = sum + c;
   }
   sum_ = sum;
   compensation_ = c;
@@ -236,7 +253,7 @@ AnalysisInput PrepareAnalysisInput(const Series& series, DataKind kind, const st
   const double tau0 = in.tau0_s;
   const std::vector<double>& v = series.values;
   // x through the integrator the streamed path uses.
-  PhaseIntegrator integrator(kind, si, tau0);
+  PhaseIntegrator integrator(kind, si, tau0, series.source);
   const std::size_t lead = integrator.leading_zero() ? 1 : 0;
   in.phase.resize(v.size() + lead);
   std::copy(v.begin(), v.end(), in.phase.begin() + static_cast<long>(lead));

@@ -105,9 +105,19 @@ double ResolveSampleRate(double given_hz, const TimingReport* timing, const std:
 // arithmetic bit for bit (rate-type kinds x_{k+1} = x_k + (v_k·si)·τ0, increments
 // x_{k+1} = x_k + v_k·si, both Neumaier-compensated; angle and phase x_k = v_k·si). The
 // in-memory and the streamed paths (streamed_input.h) both integrate through it.
+//
+// Every sample is checked first: its SI value v·si must be finite and within
+// ±kMaxAnalysableSi, else InputError "SOURCE: sample K = v is not finite, or beyond …" naming
+// its index in the whole series (counted across calls). Finite samples near the double range
+// (random bytes read as f64 reach 1e308) would otherwise overflow the statistics' sums of
+// squares to inf; the limit leaves them room: (4·1e100)² × 1e12 samples ≈ 2e213 < 1.8e308.
+// No physical sample comes near it (rad/s, m/s², s).
+inline constexpr double kMaxAnalysableSi = 1e100;
+
 class PhaseIntegrator {
  public:
-  PhaseIntegrator(DataKind kind, double input_si, double tau0_s);
+  // `source` (the file) names the sample in messages.
+  PhaseIntegrator(DataKind kind, double input_si, double tau0_s, std::string source);
   // True when x has one point more than the samples, x_0 = 0 (every kind but angle and phase).
   bool leading_zero() const { return integrates_; }
   // True when x depends on τ0 (rate, specific force, frequency: x sums v·si·τ0).
@@ -120,6 +130,9 @@ class PhaseIntegrator {
   bool rate_type_;   // rate, specific force, frequency: × τ0 too
   double si_, tau0_s_;
   double sum_ = 0.0, compensation_ = 0.0;
+  std::string source_;
+  std::size_t converted_ = 0;  // samples converted by earlier calls
+  [[noreturn]] void RejectSample(std::size_t index, double value) const;
 };
 
 }  // namespace gyrolab::io

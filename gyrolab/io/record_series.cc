@@ -99,6 +99,11 @@ Series RecordChannelSeries(const records::TestRecord& record, const std::string&
   for (std::size_t k = begin; k < end; ++k) {
     const double value =
         current ? (channel->values[k] * units::A).in(units::mA) : channel->values[k];
+    if (!std::isfinite(value * factor)) {
+      throw InputError(fmt::format(
+          "{}: channel '{}' sample {} = {} × the scale {} is not finite; check --scale{}", source,
+          channel->quantity, k - begin, value, factor, current ? " and --scale-factor" : ""));
+    }
     s.values.push_back(value * factor);
   }
   if (!record.time_s.empty()) {

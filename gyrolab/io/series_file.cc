@@ -297,7 +297,9 @@ void TextParser::Parse(std::string_view text, std::vector<double>& values,
     }
     ++samples;
     double value = 0, time = 0;
-    if (FastRow(line, comma, columns, value_column, time_column, value, time)) {
+    // The fast path, unless the sample × scale overflows (SlowRow then says so).
+    if (FastRow(line, comma, columns, value_column, time_column, value, time) &&
+        std::isfinite(value * scale)) {
       values.push_back(value * scale);
       if (time_column >= 0) times.push_back(time);
       continue;
@@ -328,6 +330,11 @@ void TextParser::SlowRow(std::string_view line, std::vector<double>& values,
         fmt::format("{}:{}: column '{}' holds {}; samples must be finite (cut or "
                     "repair the record)",
                     source_, line_number_, column_, cell));
+  }
+  if (!std::isfinite(value * options_.scale)) {
+    throw InputError(
+        fmt::format("{}:{}: column '{}' holds {}, which × --scale {} is not finite; check --scale",
+                    source_, line_number_, column_, cell, options_.scale));
   }
   values.push_back(value * options_.scale);
   if (time_column_ >= 0) {

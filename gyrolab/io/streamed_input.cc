@@ -27,7 +27,7 @@ StreamedInput StreamAnalysisInput(const std::string& path, const SeriesReadOptio
   ScratchFile phase(in.storage.scratch_dir);
   std::optional<ScratchFile> times;
   const double given_tau0 = analysis.sample_rate_hz != 0.0 ? 1.0 / analysis.sample_rate_hz : 0.0;
-  PhaseIntegrator integrator(analysis.kind, units.input.si, given_tau0);
+  PhaseIntegrator integrator(analysis.kind, units.input.si, given_tau0, path);
   const bool deferred = integrator.needs_tau0() && given_tau0 == 0.0;
   if (integrator.leading_zero()) {
     const double zero = 0.0;
@@ -63,7 +63,7 @@ StreamedInput StreamAnalysisInput(const std::string& path, const SeriesReadOptio
 
   // Pass 2 (τ0 from the time column): integrate the stored samples in place, chunk by chunk.
   if (deferred) {
-    PhaseIntegrator late(analysis.kind, units.input.si, in.tau0_s);
+    PhaseIntegrator late(analysis.kind, units.input.si, in.tau0_s, path);
     const std::size_t per_chunk = std::max<std::size_t>(options.chunk_bytes / sizeof(double), 1);
     std::vector<double> work(per_chunk);
     for (std::size_t k = 1; k <= in.samples; k += per_chunk) {

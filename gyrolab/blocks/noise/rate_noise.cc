@@ -8,6 +8,7 @@
 
 #include "gyrolab/blocks/noise/gauss_markov.h"
 #include "gyrolab/core/contracts.h"
+#include "gyrolab/core/random.h"
 
 namespace gyrolab::blocks {
 namespace {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "commands.h"
+#include "gyrolab/core/constants.h"
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/io/json_output.h"
@@ -45,7 +46,7 @@ int RunAccelCounts(const AccelCountsCli& o) {
           "--encoder-counts-per-rev: a PIGA record needs its gimbal encoder's counts per "
           "revolution (>= 4)");
     }
-    options.encoder_quantum_rad = 2.0 * 3.14159265358979323846 / o.encoder_counts_per_rev;
+    options.encoder_quantum_rad = kTwoPi / o.encoder_counts_per_rev;
   }
   if (!(o.pulse_weight_cm_per_s >= 0 && std::isfinite(o.pulse_weight_cm_per_s))) {
     throw InputError("--pulse-weight-cm-per-s: must be >= 0 cm/s (0: no scale-error figure)");
@@ -90,7 +91,7 @@ int RunAccelCounts(const AccelCountsCli& o) {
   nlohmann::json rows = nlohmann::json::array();
   for (std::size_t k = 0; k < dwells.size(); ++k) {
     rows.push_back({{"label", dwells[k].label},
-                    {"angle_deg", dwells[k].angle_rad * 180.0 / 3.14159265358979323846},
+                    {"angle_deg", units::DegreesFromRadians(dwells[k].angle_rad)},
                     {"counts", dwells[k].counts},
                     {"duration_s", dwells[k].duration_s},
                     {"rate_counts_per_s", r.rates[k]},

@@ -71,7 +71,7 @@ int RunAccelVibrationReduction(const AccelVibrationCli& o) {
     dwells.push_back({{"position", s.position},
                       {"frequency_hz", s.frequency_hz},
                       {"amplitude_g", s.amplitude / units::g0.si()},
-                      {"angle_deg", s.angle_rad * 180.0 / 3.14159265358979323846},
+                      {"angle_deg", units::DegreesFromRadians(s.angle_rad)},
                       {"error_ug", s.error.value / units::ug.si()},
                       {"error_sigma_ug", s.error.uncertainty / units::ug.si()}});
   }

@@ -111,7 +111,7 @@ JobOutput RunAccelCentrifugeScenario(std::string_view text, const std::string& s
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}, rung {}: centrifuge test of a pendulous accelerometer "
       "(S = {:.4f} mA/g), arm radius {:g} m, {} rates up to {:g} g",
-      scenario.site.latitude_rad * 180.0 / 3.14159265358979323846, scenario.seed,
+      units::DegreesFromRadians(scenario.site.latitude_rad), scenario.seed,
       scenario.accelerometer.rung, scenario.accelerometer.parameters.ScaleFactorMilliampPerG(),
       scenario.centrifuge.radius_m, scenario.levels_g.size(),
       *std::max_element(scenario.levels_g.begin(), scenario.levels_g.end()));

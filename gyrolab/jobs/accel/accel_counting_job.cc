@@ -135,7 +135,7 @@ JobOutput RunAccelCountingScenario(std::string_view text, const std::string& sou
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}: multi-point tilt of a {} ({}) at {} dial angles, "
       "{:g} s dwells, tilt about {}",
-      scenario.site.latitude_rad * 180.0 / 3.14159265358979323846, scenario.seed,
+      units::DegreesFromRadians(scenario.site.latitude_rad), scenario.seed,
       scenario.accelerometer.name, instruments::CountingAccelTypeName(scenario.accelerometer.type),
       scenario.test.Angles().size(), scenario.test.record_s, scenario.tilt_about_pa ? "PA" : "HA");
   out.details["accelerometer_type"] =

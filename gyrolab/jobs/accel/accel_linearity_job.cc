@@ -137,7 +137,7 @@ JobOutput RunAccelLinearityScenario(std::string_view text, const std::string& so
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}, rung {}: multi-point tilt of a pendulous accelerometer "
       "(S = {:.4f} mA/g) at {} dial angles, tilt about {}",
-      scenario.site.latitude_rad * 180.0 / 3.14159265358979323846, scenario.seed,
+      units::DegreesFromRadians(scenario.site.latitude_rad), scenario.seed,
       scenario.accelerometer.rung, scenario.accelerometer.parameters.ScaleFactorMilliampPerG(),
       scenario.test.Angles().size(), scenario.tilt_about_pa ? "PA" : "HA");
   out.figures = std::move(result.figures);

@@ -225,7 +225,7 @@ JobOutput Output(AccelTiltScenario scenario, std::optional<std::uint64_t> seed) 
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}, rung {}: dividing-head tests of a pendulous "
       "accelerometer (S = {:.4f} mA/g), tilt about {}",
-      scenario.site.latitude_rad * 180.0 / 3.14159265358979323846, scenario.seed,
+      units::DegreesFromRadians(scenario.site.latitude_rad), scenario.seed,
       scenario.accelerometer.rung, p.ScaleFactorMilliampPerG(),
       scenario.tilt_about_pa ? "PA" : "HA");
   if (scenario.procedure == "accel-acceptance") {

@@ -122,7 +122,7 @@ JobOutput RunAccelVibrationScenario(std::string_view text, const std::string& so
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}, rung 3: vibration-induced error of a pendulous "
       "accelerometer on the shaker (loop {:.4g} Hz, damping {:.3g}), {} dwells, 1 g along IA",
-      scenario.site.latitude_rad * 180.0 / std::numbers::pi, scenario.seed,
+      units::DegreesFromRadians(scenario.site.latitude_rad), scenario.seed,
       p.LoopNaturalFrequency() / (2 * std::numbers::pi), p.LoopDampingRatio(),
       result.reduced.segments.size());
   out.details["loop_natural_frequency_hz"] = p.LoopNaturalFrequency() / (2 * std::numbers::pi);

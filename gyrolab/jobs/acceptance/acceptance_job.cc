@@ -176,7 +176,7 @@ JobOutput AcceptanceOutput(AcceptanceScenario scenario, std::optional<std::uint6
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}: six-position rate, tumble, rate-table, drift-run "
       "and servo tests of one gyro, dynamic tests of a rate gyro\n\n{}",
-      scenario.site.latitude_rad * 180.0 / 3.14159265358979323846, scenario.header.seed,
+      units::DegreesFromRadians(scenario.site.latitude_rad), scenario.header.seed,
       AcceptanceTable(result));
   out.details["acceptance"] = VerdictsJson(result.verdicts);
   out.figures = std::move(result.figures);

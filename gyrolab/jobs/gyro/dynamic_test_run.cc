@@ -41,8 +41,8 @@ JobOutput RunFrequencyResponseScenario(std::string_view text, const std::string&
     points.push_back({{"label", p.label},
                       {"frequency_hz", p.frequency_hz},
                       {"gain_V_per_deg_per_s", p.gain / (u::V / u::deg_per_s).si()},
-                      {"phase_deg", p.phase_rad * 180 / std::numbers::pi},
-                      {"model_phase_deg", p.model_phase_rad * 180 / std::numbers::pi}});
+                      {"phase_deg", units::DegreesFromRadians(p.phase_rad)},
+                      {"model_phase_deg", units::DegreesFromRadians(p.model_phase_rad)}});
   }
   out.details["frequency_points"] = points;
   return out;

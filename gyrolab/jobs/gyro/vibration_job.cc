@@ -120,7 +120,7 @@ JobOutput RunVibrationScenario(std::string_view text, const std::string& source,
   out.summary = fmt::format(
       "rotor {:.0f} g on bearings K_axial {:.3g} N/m, K_radial {:.3g} N/m; load at {:.1f}° from SA",
       scenario.bearings.rotor_mass * 1e3, scenario.bearings.axial_stiffness,
-      scenario.bearings.radial_stiffness, scenario.angle * 180 / std::numbers::pi);
+      scenario.bearings.radial_stiffness, units::DegreesFromRadians(scenario.angle));
   return out;
 }
 

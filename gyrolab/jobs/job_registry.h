@@ -1,7 +1,8 @@
 #pragma once
 // `gyrolab run FILE`: every scenario file names its procedure ([scenario] procedure = "..."),
-// and this table maps the name to the job that parses the file, simulates, reduces and
-// attaches truth. Add a job by adding one row to ScenarioJobs() (scenario_jobs.cc).
+// and the job table maps the name to the Job that parses the scenario, simulates, reduces and
+// attaches truth. A job is declared once, as one row of Jobs() (job_registry.cc): its name, a
+// one-line description, the scenario file shipped for it, its parser and its runner.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -13,6 +14,10 @@
 
 #include "gyrolab/core/figure.h"
 #include "gyrolab/records/test_record.h"
+
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
 
 namespace gyrolab::jobs {
 
@@ -30,25 +35,42 @@ struct JobOutput {
   nlohmann::json details = nlohmann::json::object();  // job-specific JSON members
 };
 
-// Runs the scenario in `text` (`source` names it in messages); `seed` overrides its seed.
-using JobRunner = JobOutput (*)(std::string_view text, const std::string& source,
-                                std::optional<std::uint64_t> seed);
+// The start of every job's output: which scenario ran, as which procedure, with which seed.
+// Figures, notes, summary and record are the job's own.
+JobOutput StartJobOutput(std::string name, std::string procedure, std::uint64_t seed);
 
-struct ScenarioJob {
+struct Job {
   std::string_view procedure;    // the [scenario] procedure value
-  std::string_view description;  // one line for `gyrolab run --help` and messages
-  JobRunner run;
+  std::string_view description;  // one line for `gyrolab run --list` and messages
+  // The scenario files shipped for it, relative to the source tree, separated by spaces
+  // ("scenarios/tumble.toml").
+  std::string_view scenario_files;
+  // Parses and validates `doc` without running it (ConfigError "where: key: what is wrong").
+  void (*parse)(const scenario::ScenarioDocument& doc);
+  // Parses `doc`, simulates, reduces and attaches truth; `seed` overrides the scenario's.
+  JobOutput (*run)(const scenario::ScenarioDocument& doc, std::optional<std::uint64_t> seed);
 };
 
-std::span<const ScenarioJob> ScenarioJobs();
+// Every job, the default job's procedure ("gyro-acceptance", the built-in job) among them.
+std::span<const Job> Jobs();
+// The job of `procedure`, nullptr when there is none.
+const Job* FindJob(std::string_view procedure);
+// The job a document runs: its [scenario] procedure (absent: "six-position-rate", as version-1
+// files); a ConfigError naming the key's line and the known procedures when it is unknown.
+const Job& JobOfDocument(const scenario::ScenarioDocument& doc);
+// The procedure of the built-in job (`gyrolab run` without a file).
+inline constexpr std::string_view kDefaultJobProcedure = "gyro-acceptance";
 
-// Dispatches on [scenario] procedure (absent: "six-position-rate", as version-1 files); a
-// ConfigError naming the key's line and the known procedures when it is unknown.
+JobOutput RunScenario(const scenario::ScenarioDocument& doc, std::optional<std::uint64_t> seed);
+// `source` names the text in messages; `overrides` are "KEY=VALUE" (scenario/overrides.h).
 JobOutput RunScenarioText(std::string_view text, const std::string& source,
-                          std::optional<std::uint64_t> seed);
-JobOutput RunScenarioFile(const std::string& path, std::optional<std::uint64_t> seed);
+                          std::optional<std::uint64_t> seed,
+                          const std::vector<std::string>& overrides = {});
+JobOutput RunScenarioFile(const std::string& path, std::optional<std::uint64_t> seed,
+                          const std::vector<std::string>& overrides = {});
 // The built-in main job (`gyrolab run` without a file): the acceptance test of one gyro
-// (acceptance_job.h).
-JobOutput RunDefaultJob(std::optional<std::uint64_t> seed);
+// (acceptance_job.h), with `overrides` applied to its default scenario.
+JobOutput RunDefaultJob(std::optional<std::uint64_t> seed,
+                        const std::vector<std::string>& overrides = {});
 
 }  // namespace gyrolab::jobs

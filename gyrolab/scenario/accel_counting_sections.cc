@@ -74,11 +74,11 @@ void ReadPiga(TomlTableReader& t, CountingAccelParameters& p) {
   ReadSi(t, "float_damping_dyne_cm_s", u::dyne_cm_s, g.float_damping, Rule::kPositive);
   ReadSi(t, "gimbal_inertia_g_cm2", u::g_cm2, g.gimbal_inertia, Rule::kPositive);
   ReadSi(t, "gimbal_servo_bandwidth_hz", u::Hz, g.servo_bandwidth_hz, Rule::kPositive);
-  if (auto z = t.Number("gimbal_damping_ratio")) {
+  if (auto z = t.Number("gimbal_damping_ratio", g.servo_damping_ratio)) {
     if (!(*z > 0 && *z < 10)) t.Fail("gimbal_damping_ratio", "must be in (0, 10)");
     g.servo_damping_ratio = *z;
   }
-  if (auto n = t.Integer("encoder_counts_per_rev")) {
+  if (auto n = t.Integer("encoder_counts_per_rev", p.encoder_counts_per_rev)) {
     if (*n < 4 || *n > (std::int64_t{1} << 30)) {
       t.Fail("encoder_counts_per_rev", "must be 4 to 2^30 counts per revolution");
     }
@@ -129,7 +129,7 @@ void ReadCountingAccelerometer(TomlTableReader t, CountingAccelParameters& p) {
   if (auto preset = t.String("preset")) {
     if (*preset != "typical") t.Fail("preset", "unknown preset '" + *preset + "' (known: typical)");
   }
-  if (auto v = t.String("name")) p.name = *v;
+  if (auto v = t.String("name", p.name)) p.name = *v;
   // A key of another mechanism is a mistake, not an unknown key: say whose it is.
   for (const TypeKeys& other : KeysByType()) {
     if (other.type == type) continue;

@@ -27,8 +27,8 @@ void ReadAccelerometer(TomlTableReader t, AccelerometerSection& section) {
       t.Fail("preset", "unknown preset '" + *preset + "' (known: inertial, vertical-reference)");
     }
   }
-  if (auto v = t.String("name")) a.name = *v;
-  if (auto v = t.Integer("rung")) {
+  if (auto v = t.String("name", a.name)) a.name = *v;
+  if (auto v = t.Integer("rung", section.rung)) {
     if (*v != 1 && *v != 3) {
       t.Fail("rung", "must be 1 (model equation) or 3 (captured pendulous loop)");
     }
@@ -95,6 +95,8 @@ void ReadAccelerometer(TomlTableReader t, AccelerometerSection& section) {
     a.amplifier_gain /= ratio;
   }
   if (auto bd = t.Number("bias_discrepancy_ug")) {
+    // ε is derived here: its default is not part of the complete scenario.
+    t.ForgetDefault("demagnetizing_ppm_per_mA");
     if (t.Number("demagnetizing_ppm_per_mA")) {
       t.Fail("bias_discrepancy_ug",
              "give either demagnetizing_ppm_per_mA or bias_discrepancy_ug, not both");

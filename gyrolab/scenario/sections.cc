@@ -1,6 +1,8 @@
 #include "gyrolab/scenario/sections.h"
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -9,6 +11,27 @@
 
 namespace gyrolab::scenario {
 namespace u = gyrolab::units;
+
+std::optional<double> ExactValueInUnit(double si, double unit_si) {
+  if (!std::isfinite(si) || !(unit_si > 0)) return std::nullopt;
+  // si / unit_si is within an ulp or two of a double that multiplies back exactly, when any
+  // does; look a few ulps either side.
+  const double guess = si / unit_si;
+  double below = guess, above = guess;
+  for (int step = 0; step < 4; ++step) {
+    if (below * unit_si == si) return below;
+    if (above * unit_si == si) return above;
+    below = std::nextafter(below, -std::numeric_limits<double>::infinity());
+    above = std::nextafter(above, std::numeric_limits<double>::infinity());
+  }
+  return std::nullopt;
+}
+
+bool KeepsRule(double value, Rule rule) {
+  if (rule == Rule::kPositive) return value > 0;
+  if (rule == Rule::kNonNegative) return value >= 0;
+  return true;
+}
 
 std::string ReadScenarioText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -30,20 +53,34 @@ toml::table ParseToml(std::string_view text, const std::string& source) {
 
 void ReadScenarioHeader(TomlTableReader t, const std::string& expected_procedure,
                         ScenarioHeader& header) {
-  if (!t.present()) return;
-  if (auto v = t.String("name")) header.name = *v;
-  if (auto v = t.String("procedure")) {
+  if (auto v = t.String("name", header.name)) header.name = *v;
+  if (auto v = expected_procedure.empty() ? t.String("procedure")
+                                          : t.String("procedure", expected_procedure)) {
     if (!expected_procedure.empty() && *v != expected_procedure) {
       t.Fail("procedure",
              "this parser reads '" + expected_procedure + "' scenarios, not '" + *v + "'");
     }
     header.procedure = *v;
   }
-  if (auto v = t.Integer("seed")) {
+  if (auto v = t.Integer("seed", static_cast<std::int64_t>(header.seed))) {
     if (*v < 0) t.Fail("seed", "must be >= 0");
     header.seed = static_cast<std::uint64_t>(*v);
   }
   t.Finish();
+}
+
+void ReadSharedSections(TomlTableReader& top, const std::string& procedure, std::string& name,
+                        std::uint64_t& seed) {
+  ScenarioHeader header{name, procedure, seed};
+  ReadScenarioHeader(top.Table("scenario"), procedure, header);
+  name = header.name;
+  seed = header.seed;
+}
+
+void ReadSharedSections(TomlTableReader& top, const std::string& procedure, std::string& name,
+                        std::uint64_t& seed, earth::Site& site) {
+  ReadSharedSections(top, procedure, name, seed);
+  ReadSite(top.Table("site"), site);
 }
 
 std::string ScenarioProcedure(const toml::table& root) {
@@ -54,12 +91,13 @@ std::string ScenarioProcedure(const toml::table& root) {
 }
 
 void ReadSimulator(TomlTableReader simulation, sim::SimulatorOptions& options) {
-  if (!simulation.present()) return;
-  if (auto v = simulation.Number("step_us")) {
+  if (auto v = simulation.Number("step_us", static_cast<double>(options.step_ns) / 1000.0)) {
     if (*v <= 0) simulation.Fail("step_us", "must be > 0 µs");
     options.step_ns = SecondsToNs((*v * u::us).si());
   }
-  if (auto v = simulation.String("integrator")) {
+  if (auto v = simulation.String(
+          "integrator",
+          options.integrator == sim::Integrator::kDormandPrince45 ? "dormand-prince" : "rk4")) {
     if (*v == "rk4") {
       options.integrator = sim::Integrator::kRungeKutta4;
     } else if (*v == "dormand-prince") {
@@ -68,8 +106,12 @@ void ReadSimulator(TomlTableReader simulation, sim::SimulatorOptions& options) {
       simulation.Fail("integrator", "must be \"rk4\" or \"dormand-prince\"");
     }
   }
-  if (auto v = simulation.Number("relative_tolerance")) options.relative_tolerance = *v;
-  if (auto v = simulation.Number("absolute_tolerance")) options.absolute_tolerance = *v;
+  if (auto v = simulation.Number("relative_tolerance", options.relative_tolerance)) {
+    options.relative_tolerance = *v;
+  }
+  if (auto v = simulation.Number("absolute_tolerance", options.absolute_tolerance)) {
+    options.absolute_tolerance = *v;
+  }
   simulation.Finish();
   try {
     options.Validate();
@@ -79,11 +121,10 @@ void ReadSimulator(TomlTableReader simulation, sim::SimulatorOptions& options) {
 }
 
 void ReadSite(TomlTableReader t, earth::Site& site) {
-  if (!t.present()) return;
   ReadSi(t, "latitude_deg", u::deg, site.latitude_rad);
   ReadSi(t, "longitude_deg", u::deg, site.longitude_rad);
-  if (auto v = t.Number("height_m")) site.height_m = *v;
-  if (auto v = t.Number("gravity_mps2")) site.gravity_mps2 = *v;
+  if (auto v = t.Number("height_m", site.height_m)) site.height_m = *v;
+  if (auto v = t.Number("gravity_mps2", site.gravity_mps2)) site.gravity_mps2 = *v;
   ReadSi(t, "azimuth_deg", u::deg, site.azimuth_rad);
   t.Finish();
   try {
@@ -94,20 +135,19 @@ void ReadSite(TomlTableReader t, earth::Site& site) {
 }
 
 void ReadGyro(TomlTableReader t, instruments::FloatedGyroParameters& g) {
-  if (!t.present()) return;
   if (auto preset = t.String("preset")) {
     if (*preset != "navigation-grade-floated") {
       t.Fail("preset", "unknown preset '" + *preset + "' (known: navigation-grade-floated)");
     }
     g = instruments::NavigationGradeFloatedGyro();
   }
-  if (auto v = t.String("name")) g.name = *v;
+  if (auto v = t.String("name", g.name)) g.name = *v;
   // Spin motor (eq 42) and rotor.
-  if (auto v = t.Integer("motor_phases")) {
+  if (auto v = t.Integer("motor_phases", g.motor.phases)) {
     if (*v < 1 || *v > 12) t.Fail("motor_phases", "must be between 1 and 12");
     g.motor.phases = static_cast<int>(*v);
   }
-  if (auto v = t.Integer("motor_poles")) {
+  if (auto v = t.Integer("motor_poles", g.motor.poles)) {
     if (*v < 2 || *v > 64 || *v % 2) t.Fail("motor_poles", "must be an even number from 2 to 64");
     g.motor.poles = static_cast<int>(*v);
   }
@@ -168,6 +208,8 @@ void ReadGyro(TomlTableReader t, instruments::FloatedGyroParameters& g) {
     // Amplifier gain from the captured loop's natural frequency: A·K_p·K_T = J ω_n² (eq 45
     // with the electrical spring in place of K, ω_n = sqrt(K/J) as eq 33).
     if (*f <= 0) t.Fail("loop_natural_frequency_hz", "must be > 0 Hz");
+    // The gain is derived here: its default is not part of the complete scenario.
+    t.ForgetDefault("amplifier_gain_A_per_V");
     if (t.Number("amplifier_gain_A_per_V")) {
       t.Fail("loop_natural_frequency_hz",
              "give either amplifier_gain_A_per_V or "
@@ -186,10 +228,10 @@ void ReadGyro(TomlTableReader t, instruments::FloatedGyroParameters& g) {
 
 void ReadDwellTiming(TomlTableReader& test, double& settle_s, double& record_s, double& rate_hz,
                      int& batches) {
-  if (auto v = test.Number("settle_s")) settle_s = *v;
-  if (auto v = test.Number("record_s")) record_s = *v;
-  if (auto v = test.Number("sample_rate_hz")) rate_hz = *v;
-  if (auto v = test.Integer("batches")) {
+  if (auto v = test.Number("settle_s", settle_s)) settle_s = *v;
+  if (auto v = test.Number("record_s", record_s)) record_s = *v;
+  if (auto v = test.Number("sample_rate_hz", rate_hz)) rate_hz = *v;
+  if (auto v = test.Integer("batches", batches)) {
     if (*v < 2 || *v > 1000) test.Fail("batches", "must be 2 to 1000");
     batches = static_cast<int>(*v);
   }

@@ -5,6 +5,7 @@
 // ConfigError "file:line:column: key: what is wrong". Keys are listed in
 // docs/reference/scenarios.md.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -22,10 +23,19 @@ enum class Rule { kAny, kPositive, kNonNegative };
 
 // Reads an optional key in engineering unit `unit` into an SI double; a value breaking `rule`
 // is an error at the key's line.
+// The value v in a unit of `unit_si` SI units with v · unit_si == si exactly (the nearest such
+// double to si / unit_si), or nullopt when there is none: a default that cannot be written in
+// the key's unit so that it reads back bit for bit.
+std::optional<double> ExactValueInUnit(double si, double unit_si);
+// Whether `value` keeps `rule` (a default that breaks it, such as 0 for "the instrument's
+// own", is not written out by --print-scenario).
+bool KeepsRule(double value, Rule rule);
+
 template <class Unit>
 void ReadSi(TomlTableReader& t, const std::string& key, const Unit& unit, double& si,
             Rule rule = Rule::kAny) {
-  auto v = t.Number(key);
+  const std::optional<double> current = ExactValueInUnit(si, unit.si());
+  auto v = current && KeepsRule(*current, rule) ? t.Number(key, *current) : t.Number(key);
   if (!v) return;
   if (rule == Rule::kPositive && !(*v > 0)) t.Fail(key, "must be > 0");
   if (rule == Rule::kNonNegative && !(*v >= 0)) t.Fail(key, "must be >= 0");
@@ -61,6 +71,12 @@ struct ScenarioHeader {
 };
 void ReadScenarioHeader(TomlTableReader t, const std::string& expected_procedure,
                         ScenarioHeader& header);
+// The fields every job shares, read by this one function: [scenario] name and seed (its
+// procedure must be `procedure`) and, where the job has one, the [site] of the test.
+void ReadSharedSections(TomlTableReader& top, const std::string& procedure, std::string& name,
+                        std::uint64_t& seed, earth::Site& site);
+void ReadSharedSections(TomlTableReader& top, const std::string& procedure, std::string& name,
+                        std::uint64_t& seed);
 // The [scenario] procedure of a parsed file, "" when absent (for dispatch).
 std::string ScenarioProcedure(const toml::table& root);
 

@@ -1,20 +1,71 @@
 #include "gyrolab/scenario/toml_reader.h"
 
 #include <cmath>
+#include <utility>
 
 #include "gyrolab/core/error.h"
 
 namespace gyrolab::scenario {
 
-TomlTableReader::TomlTableReader(const toml::table* table, std::string path, std::string source)
-    : table_(table), path_(std::move(path)), source_(std::move(source)) {}
+TomlTableReader::TomlTableReader(const toml::table* table, std::string path, std::string source,
+                                 toml::table* defaults)
+    : table_(table), path_(std::move(path)), source_(std::move(source)), defaults_(defaults) {}
+
+template <class T>
+void TomlTableReader::RecordDefault(const std::string& key, T&& value) {
+  if (!defaults_ || (table_ && table_->contains(key)) || defaults_->contains(key)) return;
+  defaults_->insert(key, std::forward<T>(value));
+}
+
+void TomlTableReader::ForgetDefault(const std::string& key) {
+  if (defaults_) defaults_->erase(key);
+}
+
+std::optional<double> TomlTableReader::Number(const std::string& key, double current) {
+  if (std::isfinite(current)) RecordDefault(key, current);
+  return Number(key);
+}
+
+std::optional<std::int64_t> TomlTableReader::Integer(const std::string& key, std::int64_t current) {
+  RecordDefault(key, current);
+  return Integer(key);
+}
+
+std::optional<std::string> TomlTableReader::String(const std::string& key,
+                                                   const std::string& current) {
+  RecordDefault(key, current);
+  return String(key);
+}
+
+std::optional<bool> TomlTableReader::Boolean(const std::string& key, bool current) {
+  RecordDefault(key, current);
+  return Boolean(key);
+}
+
+std::optional<std::vector<double>> TomlTableReader::NumberArray(
+    const std::string& key, const std::vector<double>& current) {
+  bool finite = true;
+  toml::array array;
+  for (double v : current) {
+    finite = finite && std::isfinite(v);
+    array.push_back(v);
+  }
+  if (finite) RecordDefault(key, std::move(array));
+  return NumberArray(key);
+}
+
+std::string Location(const toml::node* node, const std::string& source) {
+  const toml::source_region region = node ? node->source() : toml::source_region{};
+  // A value given on the command line (scenario/overrides.h) is located by its origin,
+  // "--set KEY=VALUE", not by a line of the file.
+  if (region.path && !region.path->empty() && *region.path != source) return *region.path + ": ";
+  return source + ":" + std::to_string(region.begin.line) + ":" +
+         std::to_string(region.begin.column) + ": ";
+}
 
 std::string TomlTableReader::Where(const std::string& key) const {
   const toml::node* node = table_ ? table_->get(key) : nullptr;
-  const toml::source_region region =
-      node ? node->source() : (table_ ? table_->source() : toml::source_region{});
-  return source_ + ":" + std::to_string(region.begin.line) + ":" +
-         std::to_string(region.begin.column) + ": ";
+  return Location(node ? node : table_, source_);
 }
 
 void TomlTableReader::Fail(const std::string& key, const std::string& message) const {
@@ -88,8 +139,13 @@ std::optional<std::vector<double>> TomlTableReader::NumberArray(const std::strin
 TomlTableReader TomlTableReader::Table(const std::string& key) {
   const toml::node* node = Node(key);
   if (node && !node->is_table()) Fail(key, "must be a table ([" + key + "])");
+  toml::table* defaults = nullptr;
+  if (defaults_) {
+    if (!defaults_->contains(key)) defaults_->insert(key, toml::table{});
+    defaults = defaults_->get_as<toml::table>(key);
+  }
   return TomlTableReader(node ? node->as_table() : nullptr, path_.empty() ? key : path_ + "." + key,
-                         source_);
+                         source_, defaults);
 }
 
 void TomlTableReader::Finish() const {

@@ -1358,5 +1358,42 @@ PY
 done
 expect_fail accel_sled_bad_quantum "velocity_quantum" -- "$gyrolab" reduce accel-sled --input "$work/sled_vernier/sled_record.csv" --velocity-quantum-cm-per-s -1 --out "$work/out"
 
+# --- run --list, --set, --print-scenario ---------------------------------------------------------
+expect_ok run_list -- "$gyrolab" run --list
+for procedure in six-position-rate gyro-acceptance tumble accel-sled accel-counting; do
+  grep -q "^$procedure " "$work/stdout" || { echo "FAIL run_list: no $procedure"; failures=$((failures + 1)); }
+done
+grep -q "scenarios/tumble.toml" "$work/stdout" || { echo "FAIL run_list: no scenario file"; failures=$((failures + 1)); }
+expect_ok run_help_names_default -- "$gyrolab" run --help
+grep -q "acceptance test" "$work/stdout" || { echo "FAIL run --help does not name the default job"; failures=$((failures + 1)); }
+short="$src/tests/cli/short_six_position.toml"
+expect_ok run_set_seed -- "$gyrolab" run "$short" --set scenario.seed=5 --set 'scenario.name="set by --set"' --json
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["seed"] == 5, d["seed"]' "$work/stdout" || failures=$((failures + 1))
+expect_fail set_unknown_key "^gyrolab: error: --set gyro.drift=x: gyro.drift: unknown key" -- "$gyrolab" run "$short" --set gyro.drift=x --out "$work/out"
+expect_fail set_wrong_type "--set scenario.seed=abc: scenario.seed: must be an integer" -- "$gyrolab" run "$short" --set scenario.seed=abc --out "$work/out"
+expect_fail set_out_of_range "--set gyro.float_inertia_g_cm2=-1: gyro.float_inertia_g_cm2: must be > 0" -- "$gyrolab" run "$short" --set gyro.float_inertia_g_cm2=-1 --out "$work/out"
+expect_fail set_no_equals "--set gyro.drift: expected KEY=VALUE" -- "$gyrolab" run "$short" --set gyro.drift --out "$work/out"
+expect_fail set_through_value "scenario.seed is a number in the scenario, not a table" -- "$gyrolab" run "$short" --set scenario.seed.x=1 --out "$work/out"
+expect_fail set_whole_table "gyro is a table" -- "$gyrolab" run "$short" --set gyro=1 --out "$work/out"
+expect_fail set_bad_array "the value is not valid TOML" -- "$gyrolab" run "$short" --set "test.rates=[1," --out "$work/out"
+expect_fail print_with_json "--print-scenario.*--json" -- "$gyrolab" run "$short" --print-scenario --json
+expect_fail list_with_file "run --list.*takes no scenario" -- "$gyrolab" run "$short" --list
+expect_fail print_unknown_key "^gyrolab: error: --set gyro.drift=1: gyro.drift: unknown key" -- "$gyrolab" run "$short" --print-scenario --set gyro.drift=1
+# The printed scenario runs to the same JSON figures as the original, bit for bit.
+expect_ok print_scenario -- "$gyrolab" run "$short" --print-scenario --set scenario.seed=4
+cp "$work/stdout" "$work/printed.toml"
+grep -q "^\[gyro\]" "$work/printed.toml" || { echo "FAIL print_scenario: no [gyro] defaults"; failures=$((failures + 1)); }
+expect_ok run_printed -- "$gyrolab" run "$work/printed.toml" --json
+cp "$work/stdout" "$work/printed.json"
+expect_ok run_original_seed4 -- "$gyrolab" run "$short" --set scenario.seed=4 --json
+python3 - "$work/stdout" "$work/printed.json" <<'PY' || failures=$((failures + 1))
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+assert a["figures"] == b["figures"], "printed scenario gives other figures"
+assert a["seed"] == b["seed"] == 4
+PY
+expect_ok print_builtin -- "$gyrolab" run --print-scenario
+grep -Eq "procedure = [\"']gyro-acceptance[\"']" "$work/stdout" || { echo "FAIL print_builtin: not the acceptance job"; failures=$((failures + 1)); }
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -8,6 +8,7 @@
 #include "gyrolab/core/units.h"
 #include "gyrolab/instruments/accel/captured_pendulous_accel.h"
 #include "gyrolab/jobs/acceptance/acceptance_limits.h"
+#include "gyrolab/jobs/truth.h"
 #include "gyrolab/lab/added_weight.h"
 #include "gyrolab/lab/rig.h"
 #include "gyrolab/procedures/run.h"
@@ -71,25 +72,18 @@ AccelAddedWeightJobResult RunAccelAddedWeightJob(const AccelAddedWeightScenario&
   const ra::HighGResult measured = Reduce(s, result.record);
   const Figures truths = Reduce(s, Simulate(s, true)).ToFigures();
   Figures figures = measured.ToFigures();
-  for (Figure& f : figures) {
-    for (const Figure& t : truths) {
-      if (t.name == f.name && f.name != "max_input") f.truth = t.value;
-    }
-  }
+  CopyTruthsByName(figures, truths, {"max_input"});
   AppendPrefixed(result.figures, figures, "added_weight");
   AppendPrefixedNotes(result.notes, measured.fit.quality_flags, "added weight");
   return result;
 }
 
-JobOutput RunAccelAddedWeightScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelAddedWeightScenario(const scenario::ScenarioDocument& doc,
                                       std::optional<std::uint64_t> seed) {
-  AccelAddedWeightScenario scenario = ParseAccelAddedWeightScenario(text, source);
+  AccelAddedWeightScenario scenario = ParseAccelAddedWeightScenario(doc);
   if (seed) scenario.seed = *seed;
   AccelAddedWeightJobResult result = RunAccelAddedWeightJob(scenario);
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = scenario.procedure;
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, scenario.procedure, scenario.seed);
   out.notes = result.notes;
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}, rung {}: added-weight test of a pendulous accelerometer "

@@ -18,6 +18,10 @@
 #include "gyrolab/jobs/job_registry.h"
 #include "gyrolab/records/test_record.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelAddedWeightJobResult {
@@ -28,7 +32,7 @@ struct AccelAddedWeightJobResult {
 
 AccelAddedWeightJobResult RunAccelAddedWeightJob(const AccelAddedWeightScenario& scenario);
 
-JobOutput RunAccelAddedWeightScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelAddedWeightScenario(const scenario::ScenarioDocument& doc,
                                       std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

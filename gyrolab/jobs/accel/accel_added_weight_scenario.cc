@@ -9,6 +9,8 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -17,21 +19,20 @@ namespace u = gyrolab::units;
 
 AccelAddedWeightScenario DefaultAccelAddedWeightScenario() {
   AccelAddedWeightScenario s;
-  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.site = scenario::LabSite();
   s.simulator.step_ns = 1'000'000;
   return s;
 }
 
 AccelAddedWeightScenario ParseAccelAddedWeightScenario(std::string_view text,
                                                        const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseAccelAddedWeightScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+AccelAddedWeightScenario ParseAccelAddedWeightScenario(const scenario::ScenarioDocument& doc) {
   AccelAddedWeightScenario s = DefaultAccelAddedWeightScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, s.procedure, s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), s.procedure, header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, s.procedure, s.name, s.seed, s.site);
   scenario::ReadAccelerometer(top.Table("accelerometer"), s.accelerometer);
   // The rung-3 loop (500 Hz) needs 10 µs RK4 steps; rung 1 has no dynamics.
   s.simulator.step_ns = s.accelerometer.rung == 3 ? 10'000 : 1'000'000;
@@ -51,7 +52,7 @@ AccelAddedWeightScenario ParseAccelAddedWeightScenario(std::string_view text,
 
   scenario::TomlTableReader test = top.Table("test");
   if (test.present()) {
-    if (auto n = test.NumberArray("load_factors")) {
+    if (auto n = test.NumberArray("load_factors", s.test.load_factors)) {
       for (double x : *n) {
         if (!(x >= 1 && x <= 100)) {
           test.Fail("load_factors", "each load factor must be in [1, 100] (weights only add)");
@@ -63,10 +64,10 @@ AccelAddedWeightScenario ParseAccelAddedWeightScenario(std::string_view text,
       s.test.dial_angles_rad.clear();
       for (double x : *a) s.test.dial_angles_rad.push_back((x * u::deg).si());
     }
-    if (auto v = test.Number("settle_s")) s.test.settle_s = *v;
-    if (auto v = test.Number("record_s")) s.test.record_s = *v;
-    if (auto v = test.Number("sample_rate_hz")) s.test.sample_rate_hz = *v;
-    if (auto v = test.Integer("batches")) {
+    if (auto v = test.Number("settle_s", s.test.settle_s)) s.test.settle_s = *v;
+    if (auto v = test.Number("record_s", s.test.record_s)) s.test.record_s = *v;
+    if (auto v = test.Number("sample_rate_hz", s.test.sample_rate_hz)) s.test.sample_rate_hz = *v;
+    if (auto v = test.Integer("batches", s.batches)) {
       if (*v < 2 || *v > 1000) test.Fail("batches", "must be 2 to 1000");
       s.batches = static_cast<int>(*v);
     }

@@ -18,6 +18,10 @@
 #include "gyrolab/scenario/accel_sections.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelAddedWeightScenario {
@@ -37,6 +41,7 @@ struct AccelAddedWeightScenario {
 AccelAddedWeightScenario DefaultAccelAddedWeightScenario();
 // Throws ConfigError "file:line:column: key: what is wrong"; a load beyond the capture range
 // names [test] load_factors.
+AccelAddedWeightScenario ParseAccelAddedWeightScenario(const scenario::ScenarioDocument& doc);
 AccelAddedWeightScenario ParseAccelAddedWeightScenario(std::string_view text,
                                                        const std::string& source);
 

@@ -10,6 +10,7 @@
 #include "gyrolab/core/units.h"
 #include "gyrolab/instruments/accel/captured_pendulous_accel.h"
 #include "gyrolab/jobs/acceptance/acceptance_limits.h"
+#include "gyrolab/jobs/truth.h"
 #include "gyrolab/lab/rig.h"
 #include "gyrolab/procedures/run.h"
 #include "gyrolab/reduction/gyro/six_position_rate.h"
@@ -88,30 +89,23 @@ AccelCentrifugeJobResult RunAccelCentrifugeJob(const AccelCentrifugeScenario& s)
   const ra::HighGResult truth = ReduceAccelCentrifugeRecord(Simulate(s, true), s);
   Figures figures = measured.ToFigures();
   const Figures truths = truth.ToFigures();
-  for (Figure& f : figures) {
-    for (const Figure& t : truths) {
-      if (t.name == f.name && f.name != "max_input") f.truth = t.value;
-    }
-  }
+  CopyTruthsByName(figures, truths, {"max_input"});
   AppendPrefixed(result.figures, figures, "centrifuge");
   AppendPrefixedNotes(result.notes, measured.fit.quality_flags, "centrifuge");
   return result;
 }
 
-JobOutput RunAccelCentrifugeScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelCentrifugeScenario(const scenario::ScenarioDocument& doc,
                                      std::optional<std::uint64_t> seed) {
-  AccelCentrifugeScenario scenario = ParseAccelCentrifugeScenario(text, source);
+  AccelCentrifugeScenario scenario = ParseAccelCentrifugeScenario(doc);
   if (seed) scenario.seed = *seed;
   AccelCentrifugeJobResult result = RunAccelCentrifugeJob(scenario);
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = scenario.procedure;
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, scenario.procedure, scenario.seed);
   out.notes = result.notes;
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}, rung {}: centrifuge test of a pendulous accelerometer "
       "(S = {:.4f} mA/g), arm radius {:g} m, {} rates up to {:g} g",
-      scenario.site.latitude_rad * 180.0 / 3.14159265358979323846, scenario.seed,
+      units::DegreesFromRadians(scenario.site.latitude_rad), scenario.seed,
       scenario.accelerometer.rung, scenario.accelerometer.parameters.ScaleFactorMilliampPerG(),
       scenario.centrifuge.radius_m, scenario.levels_g.size(),
       *std::max_element(scenario.levels_g.begin(), scenario.levels_g.end()));

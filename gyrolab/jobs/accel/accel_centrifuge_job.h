@@ -19,6 +19,10 @@
 #include "gyrolab/records/test_record.h"
 #include "gyrolab/reduction/accel/high_g.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelCentrifugeJobResult {
@@ -36,7 +40,7 @@ reduction::accel::HighGResult ReduceAccelCentrifugeRecord(const records::TestRec
 // Throws ParameterError for an inconsistent scenario (e.g. currents beyond the capture range).
 AccelCentrifugeJobResult RunAccelCentrifugeJob(const AccelCentrifugeScenario& scenario);
 
-JobOutput RunAccelCentrifugeScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelCentrifugeScenario(const scenario::ScenarioDocument& doc,
                                      std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

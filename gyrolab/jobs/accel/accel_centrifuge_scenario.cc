@@ -6,6 +6,8 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -21,7 +23,7 @@ std::vector<double> AccelCentrifugeScenario::Rates() const {
 
 AccelCentrifugeScenario DefaultAccelCentrifugeScenario() {
   AccelCentrifugeScenario s;
-  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.site = scenario::LabSite();
   s.simulator.step_ns = 1'000'000;
   s.test.settle_s = 1.0;
   s.test.record_s = 10.0;
@@ -30,14 +32,13 @@ AccelCentrifugeScenario DefaultAccelCentrifugeScenario() {
 
 AccelCentrifugeScenario ParseAccelCentrifugeScenario(std::string_view text,
                                                      const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseAccelCentrifugeScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+AccelCentrifugeScenario ParseAccelCentrifugeScenario(const scenario::ScenarioDocument& doc) {
   AccelCentrifugeScenario s = DefaultAccelCentrifugeScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, s.procedure, s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), s.procedure, header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, s.procedure, s.name, s.seed, s.site);
   scenario::ReadAccelerometer(top.Table("accelerometer"), s.accelerometer);
   // The rung-3 loop (500 Hz) needs 10 µs RK4 steps; rung 1 has no dynamics. [simulation]
   // step_us overrides either.
@@ -45,7 +46,7 @@ AccelCentrifugeScenario ParseAccelCentrifugeScenario(std::string_view text,
 
   scenario::TomlTableReader arm = top.Table("centrifuge");
   if (arm.present()) {
-    if (auto r = arm.Number("radius_m")) {
+    if (auto r = arm.Number("radius_m", s.centrifuge.radius_m)) {
       if (!(*r > 0 && *r <= 100)) {
         arm.Fail("radius_m",
                  "[centrifuge] radius_m must be > 0 (and <= 100) m: the distance from the spin "
@@ -53,7 +54,7 @@ AccelCentrifugeScenario ParseAccelCentrifugeScenario(std::string_view text,
       }
       s.centrifuge.radius_m = *r;
     }
-    if (auto v = arm.Number("radius_error_m")) {
+    if (auto v = arm.Number("radius_error_m", s.centrifuge.radius_error_m)) {
       if (!(std::fabs(*v) < 0.1 * s.centrifuge.radius_m)) {
         arm.Fail("radius_error_m", "must be below a tenth of radius_m");
       }
@@ -72,7 +73,7 @@ AccelCentrifugeScenario ParseAccelCentrifugeScenario(std::string_view text,
 
   scenario::TomlTableReader test = top.Table("test");
   if (test.present()) {
-    if (auto levels = test.NumberArray("levels_g")) {
+    if (auto levels = test.NumberArray("levels_g", s.levels_g)) {
       if (levels->size() < 4) {
         test.Fail("levels_g", "needs 4 or more levels to fit K0, K1, K2, K3");
       }

@@ -20,6 +20,10 @@
 #include "gyrolab/scenario/accel_sections.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelCentrifugeScenario {
@@ -42,6 +46,7 @@ struct AccelCentrifugeScenario {
 // The inertial accelerometer on a 1 m arm, 1 to 10 g, 10 s per rate.
 AccelCentrifugeScenario DefaultAccelCentrifugeScenario();
 // Throws ConfigError; a radius of zero names [centrifuge] radius_m.
+AccelCentrifugeScenario ParseAccelCentrifugeScenario(const scenario::ScenarioDocument& doc);
 AccelCentrifugeScenario ParseAccelCentrifugeScenario(std::string_view text,
                                                      const std::string& source);
 

@@ -8,6 +8,7 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/jobs/acceptance/acceptance_limits.h"
+#include "gyrolab/jobs/truth.h"
 #include "gyrolab/lab/dividing_head.h"
 #include "gyrolab/lab/rig.h"
 #include "gyrolab/procedures/run.h"
@@ -107,11 +108,7 @@ AccelCountingJobResult RunAccelCountingJob(const AccelCountingScenario& s) {
   Figures figures = result.reduction.ToFigures();
   // Truth from the closed forms; linearity and χ² are properties of this record, not of the
   // instrument.
-  for (const Figure& t : AccelCountingTruth(s).ToFigures()) {
-    for (Figure& f : figures) {
-      if (f.name == t.name && f.name != "linearity" && f.name != "chi2_per_dof") f.truth = t.value;
-    }
-  }
+  CopyTruthsByName(figures, AccelCountingTruth(s).ToFigures(), {"linearity", "chi2_per_dof"});
   AppendPrefixed(result.figures, figures, "counting");
   AppendPrefixedNotes(result.notes, result.reduction.quality_flags, "counting");
   if (p.type == CountingAccelType::kPiga) {
@@ -122,20 +119,17 @@ AccelCountingJobResult RunAccelCountingJob(const AccelCountingScenario& s) {
   return result;
 }
 
-JobOutput RunAccelCountingScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelCountingScenario(const scenario::ScenarioDocument& doc,
                                    std::optional<std::uint64_t> seed) {
-  AccelCountingScenario scenario = ParseAccelCountingScenario(text, source);
+  AccelCountingScenario scenario = ParseAccelCountingScenario(doc);
   if (seed) scenario.seed = *seed;
   AccelCountingJobResult result = RunAccelCountingJob(scenario);
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = scenario.procedure;
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, scenario.procedure, scenario.seed);
   out.notes = result.notes;
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}: multi-point tilt of a {} ({}) at {} dial angles, "
       "{:g} s dwells, tilt about {}",
-      scenario.site.latitude_rad * 180.0 / 3.14159265358979323846, scenario.seed,
+      units::DegreesFromRadians(scenario.site.latitude_rad), scenario.seed,
       scenario.accelerometer.name, instruments::CountingAccelTypeName(scenario.accelerometer.type),
       scenario.test.Angles().size(), scenario.test.record_s, scenario.tilt_about_pa ? "PA" : "HA");
   out.details["accelerometer_type"] =

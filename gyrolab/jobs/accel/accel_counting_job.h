@@ -18,6 +18,10 @@
 #include "gyrolab/records/test_record.h"
 #include "gyrolab/reduction/accel/counting.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelCountingJobResult {
@@ -40,7 +44,7 @@ reduction::accel::CountingKind AccelCountingKind(const instruments::CountingAcce
 // capacity).
 AccelCountingJobResult RunAccelCountingJob(const AccelCountingScenario& scenario);
 
-JobOutput RunAccelCountingScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelCountingScenario(const scenario::ScenarioDocument& doc,
                                    std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

@@ -7,6 +7,8 @@
 #include "gyrolab/core/time.h"
 #include "gyrolab/scenario/accel_counting_sections.h"
 #include "gyrolab/scenario/accel_dividing_head.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -33,7 +35,7 @@ TimeNs DefaultStep(const instruments::CountingAccelParameters& p) {
 
 AccelCountingScenario DefaultAccelCountingScenario() {
   AccelCountingScenario s;
-  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.site = scenario::LabSite();
   s.test.settle_s = 2.0;
   s.test.record_s = 20.0;
   s.simulator.step_ns = DefaultStep(s.accelerometer);
@@ -41,14 +43,13 @@ AccelCountingScenario DefaultAccelCountingScenario() {
 }
 
 AccelCountingScenario ParseAccelCountingScenario(std::string_view text, const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseAccelCountingScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+AccelCountingScenario ParseAccelCountingScenario(const scenario::ScenarioDocument& doc) {
   AccelCountingScenario s = DefaultAccelCountingScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, s.procedure, s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), s.procedure, header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, s.procedure, s.name, s.seed, s.site);
   scenario::ReadCountingAccelerometer(top.Table("accelerometer"), s.accelerometer);
   s.simulator.step_ns = DefaultStep(s.accelerometer);
   scenario::ReadAccelDividingHead(top.Table("dividing_head"), s.head, s.tilt_about_pa);
@@ -67,10 +68,10 @@ AccelCountingScenario ParseAccelCountingScenario(std::string_view text, const st
         s.test.angles_rad.push_back(k * 2 * std::numbers::pi / count);
       }
     }
-    if (auto v = test.Number("settle_s")) s.test.settle_s = *v;
-    if (auto v = test.Number("record_s")) s.test.record_s = *v;
-    if (auto v = test.Number("sample_rate_hz")) s.test.sample_rate_hz = *v;
-    if (auto v = test.Integer("batches")) {
+    if (auto v = test.Number("settle_s", s.test.settle_s)) s.test.settle_s = *v;
+    if (auto v = test.Number("record_s", s.test.record_s)) s.test.record_s = *v;
+    if (auto v = test.Number("sample_rate_hz", s.test.sample_rate_hz)) s.test.sample_rate_hz = *v;
+    if (auto v = test.Integer("batches", s.batches)) {
       if (*v < 2 || *v > 1000) test.Fail("batches", "must be 2 to 1000");
       s.batches = static_cast<int>(*v);
     }

@@ -23,6 +23,10 @@
 #include "gyrolab/procedures/catalog/accel_linearity.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelCountingScenario {
@@ -41,6 +45,7 @@ struct AccelCountingScenario {
 // The typical pulse-rebalanced accelerometer at 40.88° N, every 15° about HA, 20 s dwells.
 AccelCountingScenario DefaultAccelCountingScenario();
 // Throws ConfigError "file:line:column: key: what is wrong".
+AccelCountingScenario ParseAccelCountingScenario(const scenario::ScenarioDocument& doc);
 AccelCountingScenario ParseAccelCountingScenario(std::string_view text, const std::string& source);
 
 }  // namespace gyrolab::jobs

@@ -140,16 +140,16 @@ JobOutput RunAccelShakerJob(const AccelShakerScenario& s) {
   return out;
 }
 
-JobOutput RunAccelFrequencyResponseScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelFrequencyResponseScenario(const scenario::ScenarioDocument& doc,
                                             std::optional<std::uint64_t> seed) {
-  AccelShakerScenario s = ParseAccelShakerScenario(text, source, kAccelFrequencyResponseProcedure);
+  AccelShakerScenario s = ParseAccelShakerScenario(doc, kAccelFrequencyResponseProcedure);
   if (seed) s.seed = *seed;
   return RunAccelShakerJob(s);
 }
 
-JobOutput RunAccelCaptureLimitsScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelCaptureLimitsScenario(const scenario::ScenarioDocument& doc,
                                         std::optional<std::uint64_t> seed) {
-  AccelShakerScenario s = ParseAccelShakerScenario(text, source, kAccelCaptureLimitsProcedure);
+  AccelShakerScenario s = ParseAccelShakerScenario(doc, kAccelCaptureLimitsProcedure);
   if (seed) s.seed = *seed;
   return RunAccelShakerJob(s);
 }

@@ -16,6 +16,10 @@
 #include "gyrolab/jobs/job_registry.h"
 #include "gyrolab/records/test_record.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 inline constexpr const char* kAccelFrequencyResponseDescription =
@@ -29,9 +33,9 @@ records::TestRecord SimulateAccelShakerTest(const AccelShakerScenario& scenario)
 // Simulates, reduces and attaches the closed-form truth.
 JobOutput RunAccelShakerJob(const AccelShakerScenario& scenario);
 
-JobOutput RunAccelFrequencyResponseScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelFrequencyResponseScenario(const scenario::ScenarioDocument& doc,
                                             std::optional<std::uint64_t> seed);
-JobOutput RunAccelCaptureLimitsScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelCaptureLimitsScenario(const scenario::ScenarioDocument& doc,
                                         std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

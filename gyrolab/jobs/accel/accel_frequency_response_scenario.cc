@@ -11,6 +11,8 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/instruments/accel/captured_pendulous_accel.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -38,7 +40,7 @@ std::vector<double> Increasing(scenario::TomlTableReader& t, const std::string& 
 AccelShakerScenario DefaultAccelShakerScenario(std::string_view procedure) {
   AccelShakerScenario s;
   s.procedure = std::string(procedure);
-  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.site = scenario::LabSite();
   s.accelerometer.rung = 3;
   s.simulator.step_ns = 10'000;  // the 500 Hz loop with 5 kHz stop contact: RK4 at 10 µs
   if (s.capture_limits()) {
@@ -55,14 +57,14 @@ AccelShakerScenario DefaultAccelShakerScenario(std::string_view procedure) {
 
 AccelShakerScenario ParseAccelShakerScenario(std::string_view text, const std::string& source,
                                              std::string_view procedure) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseAccelShakerScenario(scenario::ParseScenarioDocument(text, source), procedure);
+}
+
+AccelShakerScenario ParseAccelShakerScenario(const scenario::ScenarioDocument& doc,
+                                             std::string_view procedure) {
   AccelShakerScenario s = DefaultAccelShakerScenario(procedure);
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, s.procedure, s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), s.procedure, header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, s.procedure, s.name, s.seed, s.site);
   scenario::TomlTableReader accel = top.Table("accelerometer");
   scenario::ReadAccelerometer(accel, s.accelerometer);
   if (s.accelerometer.rung != 3) {

@@ -21,6 +21,10 @@
 #include "gyrolab/scenario/accel_sections.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 inline constexpr std::string_view kAccelFrequencyResponseProcedure = "accel-frequency-response";
@@ -44,6 +48,8 @@ struct AccelShakerScenario {
 // 1 g; capture limits at 20, 200, 500 Hz from 10 to 40 g (procedure decides).
 AccelShakerScenario DefaultAccelShakerScenario(std::string_view procedure);
 // Throws ConfigError at the key's line.
+AccelShakerScenario ParseAccelShakerScenario(const scenario::ScenarioDocument& doc,
+                                             std::string_view procedure);
 AccelShakerScenario ParseAccelShakerScenario(std::string_view text, const std::string& source,
                                              std::string_view procedure);
 

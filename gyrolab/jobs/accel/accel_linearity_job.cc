@@ -12,6 +12,7 @@
 #include "gyrolab/core/units.h"
 #include "gyrolab/instruments/accel/captured_pendulous_accel.h"
 #include "gyrolab/jobs/acceptance/acceptance_limits.h"
+#include "gyrolab/jobs/truth.h"
 #include "gyrolab/lab/dividing_head.h"
 #include "gyrolab/lab/rig.h"
 #include "gyrolab/procedures/run.h"
@@ -114,30 +115,23 @@ AccelLinearityJobResult RunAccelLinearityJob(const AccelLinearityScenario& s) {
   const AccelLinearityReduction truth = Reduce(s, Simulate(s, s.seed, true));
   result.figures = measured.ToFigures();
   const Figures truths = truth.ToFigures();
-  for (Figure& f : result.figures) {
-    for (const Figure& t : truths) {
-      if (t.name == f.name) f.truth = t.value;
-    }
-  }
+  CopyTruthsByName(result.figures, truths);
   AppendPrefixedNotes(result.notes, measured.linearity.quality_flags, "linearity");
   AppendPrefixedNotes(result.notes, measured.fit.quality_flags, "fit");
   return result;
 }
 
-JobOutput RunAccelLinearityScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelLinearityScenario(const scenario::ScenarioDocument& doc,
                                     std::optional<std::uint64_t> seed) {
-  AccelLinearityScenario scenario = ParseAccelLinearityScenario(text, source);
+  AccelLinearityScenario scenario = ParseAccelLinearityScenario(doc);
   if (seed) scenario.seed = *seed;
   AccelLinearityJobResult result = RunAccelLinearityJob(scenario);
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = scenario.procedure;
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, scenario.procedure, scenario.seed);
   out.notes = result.notes;
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}, rung {}: multi-point tilt of a pendulous accelerometer "
       "(S = {:.4f} mA/g) at {} dial angles, tilt about {}",
-      scenario.site.latitude_rad * 180.0 / 3.14159265358979323846, scenario.seed,
+      units::DegreesFromRadians(scenario.site.latitude_rad), scenario.seed,
       scenario.accelerometer.rung, scenario.accelerometer.parameters.ScaleFactorMilliampPerG(),
       scenario.test.Angles().size(), scenario.tilt_about_pa ? "PA" : "HA");
   out.figures = std::move(result.figures);

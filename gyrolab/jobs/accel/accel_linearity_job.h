@@ -21,6 +21,10 @@
 #include "gyrolab/reduction/accel/model_fit.h"
 #include "gyrolab/reduction/accel/tilt_model_fit.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelLinearityJobResult {
@@ -54,7 +58,7 @@ AccelLinearityReduction ReduceAccelLinearity(const std::vector<reduction::accel:
 // Throws ParameterError for an inconsistent scenario (e.g. currents beyond the capture range).
 AccelLinearityJobResult RunAccelLinearityJob(const AccelLinearityScenario& scenario);
 
-JobOutput RunAccelLinearityScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelLinearityScenario(const scenario::ScenarioDocument& doc,
                                     std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

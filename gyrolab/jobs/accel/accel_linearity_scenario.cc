@@ -7,6 +7,8 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/scenario/accel_dividing_head.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -16,7 +18,7 @@ namespace {}  // namespace
 
 AccelLinearityScenario DefaultAccelLinearityScenario() {
   AccelLinearityScenario s;
-  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.site = scenario::LabSite();
   s.simulator.step_ns = 1'000'000;  // rung 1 has no dynamics: 1 ms steps
   s.test.settle_s = 1.0;
   s.test.record_s = 10.0;
@@ -25,14 +27,13 @@ AccelLinearityScenario DefaultAccelLinearityScenario() {
 
 AccelLinearityScenario ParseAccelLinearityScenario(std::string_view text,
                                                    const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseAccelLinearityScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+AccelLinearityScenario ParseAccelLinearityScenario(const scenario::ScenarioDocument& doc) {
   AccelLinearityScenario s = DefaultAccelLinearityScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, s.procedure, s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), s.procedure, header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, s.procedure, s.name, s.seed, s.site);
   scenario::ReadAccelerometer(top.Table("accelerometer"), s.accelerometer);
   // The rung-3 loop (500 Hz) needs 10 µs RK4 steps; rung 1 has no dynamics. [simulation]
   // step_us overrides either.

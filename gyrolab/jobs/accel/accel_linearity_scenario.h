@@ -21,6 +21,10 @@
 #include "gyrolab/scenario/accel_sections.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelLinearityScenario {
@@ -39,6 +43,7 @@ struct AccelLinearityScenario {
 // The inertial accelerometer at 40.88° N, every 15° over 360° about HA, 10 s per position.
 AccelLinearityScenario DefaultAccelLinearityScenario();
 // Throws ConfigError "file:line:column: key: what is wrong".
+AccelLinearityScenario ParseAccelLinearityScenario(const scenario::ScenarioDocument& doc);
 AccelLinearityScenario ParseAccelLinearityScenario(std::string_view text,
                                                    const std::string& source);
 

@@ -106,15 +106,12 @@ AccelSledJobResult RunAccelSledJob(const AccelSledScenario& s) {
   return out;
 }
 
-JobOutput RunAccelSledScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelSledScenario(const scenario::ScenarioDocument& doc,
                                std::optional<std::uint64_t> seed) {
-  AccelSledScenario scenario = ParseAccelSledScenario(text, source);
+  AccelSledScenario scenario = ParseAccelSledScenario(doc);
   if (seed) scenario.seed = scenario.vms.seed = *seed;
   AccelSledJobResult result = RunAccelSledJob(scenario);
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = "accel-sled";
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, "accel-sled", scenario.seed);
   out.figures = std::move(result.figures);
   out.notes = result.reduction.quality_flags;
   if (scenario.readout == SledReadout::kCounts) {

@@ -19,6 +19,10 @@
 #include "gyrolab/jobs/job_registry.h"
 #include "gyrolab/reduction/accel/sled.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelSledJobResult {
@@ -38,7 +42,7 @@ std::vector<std::string> SledReduceArguments(const AccelSledScenario& scenario);
 reduction::SledRecord SimulateSledRun(const AccelSledScenario& scenario, long* steps = nullptr);
 AccelSledJobResult RunAccelSledJob(const AccelSledScenario& scenario);
 
-JobOutput RunAccelSledScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelSledScenario(const scenario::ScenarioDocument& doc,
                                std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

@@ -4,6 +4,7 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/scenario/document.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -105,20 +106,19 @@ AccelSledScenario DefaultAccelSledScenario() {
 }
 
 AccelSledScenario ParseAccelSledScenario(std::string_view text, const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseAccelSledScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+AccelSledScenario ParseAccelSledScenario(const scenario::ScenarioDocument& doc) {
   AccelSledScenario s = DefaultAccelSledScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, "accel-sled", s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), "accel-sled", header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, "accel-sled", s.name, s.seed, s.site);
   ReadSled(top.Table("sled"), s.sled);
   ReadVms(top.Table("vms"), s.vms);
   ReadPulseAccelerometer(top.Table("pulse_accelerometer"), s.accelerometer);
   scenario::TomlTableReader telemetry = top.Table("telemetry");
   if (telemetry.present()) {
-    if (auto v = telemetry.Number("rate_hz")) {
+    if (auto v = telemetry.Number("rate_hz", s.telemetry_rate_hz)) {
       if (!(*v >= 1 && *v <= 10000)) telemetry.Fail("rate_hz", "must be within 1 and 10000 Hz");
       s.telemetry_rate_hz = *v;
     }

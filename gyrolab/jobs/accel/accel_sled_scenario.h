@@ -13,6 +13,10 @@
 #include "gyrolab/instruments/accel/pulse_rebalanced_accel.h"
 #include "gyrolab/lab/sled.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 enum class SledReadout { kVernier, kCounts };
@@ -31,6 +35,7 @@ struct AccelSledScenario {
 };
 
 AccelSledScenario DefaultAccelSledScenario();
+AccelSledScenario ParseAccelSledScenario(const scenario::ScenarioDocument& doc);
 AccelSledScenario ParseAccelSledScenario(std::string_view text, const std::string& source);
 
 }  // namespace gyrolab::jobs

@@ -119,15 +119,12 @@ AccelThresholdJobResult RunAccelThresholdJob(const AccelThresholdScenario& s) {
   return result;
 }
 
-JobOutput RunAccelThresholdScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelThresholdScenario(const scenario::ScenarioDocument& doc,
                                     std::optional<std::uint64_t> seed) {
-  AccelThresholdScenario scenario = ParseAccelThresholdScenario(text, source);
+  AccelThresholdScenario scenario = ParseAccelThresholdScenario(doc);
   if (seed) scenario.seed = *seed;
   AccelThresholdJobResult result = RunAccelThresholdJob(scenario);
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = scenario.procedure;
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, scenario.procedure, scenario.seed);
   out.notes = result.notes;
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}, rung {}: loaded-beam threshold of a pendulous "

@@ -23,6 +23,10 @@
 #include "gyrolab/jobs/job_registry.h"
 #include "gyrolab/records/test_record.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelThresholdJobResult {
@@ -38,7 +42,7 @@ double NullBaseTilt(const AccelThresholdScenario& scenario);
 
 AccelThresholdJobResult RunAccelThresholdJob(const AccelThresholdScenario& scenario);
 
-JobOutput RunAccelThresholdScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelThresholdScenario(const scenario::ScenarioDocument& doc,
                                     std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

@@ -7,6 +7,8 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/instruments/accel/accel_parameters.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -24,7 +26,7 @@ std::vector<double> Kilograms(const std::vector<double>& grams) {
 
 AccelThresholdScenario DefaultAccelThresholdScenario() {
   AccelThresholdScenario s;
-  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.site = scenario::LabSite();
   s.simulator.step_ns = 1'000'000;
   s.accelerometer.parameters = instruments::VerticalReferenceAccel();
   s.beam.length_m = 0.5;
@@ -36,21 +38,20 @@ AccelThresholdScenario DefaultAccelThresholdScenario() {
 
 AccelThresholdScenario ParseAccelThresholdScenario(std::string_view text,
                                                    const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseAccelThresholdScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+AccelThresholdScenario ParseAccelThresholdScenario(const scenario::ScenarioDocument& doc) {
   AccelThresholdScenario s = DefaultAccelThresholdScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, s.procedure, s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), s.procedure, header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, s.procedure, s.name, s.seed, s.site);
   scenario::ReadAccelerometer(top.Table("accelerometer"), s.accelerometer);
   s.simulator.step_ns = s.accelerometer.rung == 3 ? 10'000 : 1'000'000;
 
   scenario::TomlTableReader beam = top.Table("beam");
   if (beam.present()) {
     scenario::ReadSi(beam, "length_m", u::m, s.beam.length_m, scenario::Rule::kPositive);
-    if (auto v = beam.Number("flexural_rigidity_N_m2")) {
+    if (auto v = beam.Number("flexural_rigidity_N_m2", s.beam.flexural_rigidity)) {
       if (!(*v > 0)) beam.Fail("flexural_rigidity_N_m2", "must be > 0 (E·I of the beam)");
       s.beam.flexural_rigidity = *v;
     }
@@ -81,14 +82,14 @@ AccelThresholdScenario ParseAccelThresholdScenario(std::string_view text,
             Kilograms(*loads);
       }
     }
-    if (auto v = test.Number("fraction")) {
+    if (auto v = test.Number("fraction", s.fraction)) {
       if (!(*v > 0 && *v < 1)) test.Fail("fraction", "must be in (0, 1) (IEEE: 0.5)");
       s.fraction = *v;
     }
-    if (auto v = test.Number("settle_s")) s.test.settle_s = *v;
-    if (auto v = test.Number("record_s")) s.test.record_s = *v;
-    if (auto v = test.Number("sample_rate_hz")) s.test.sample_rate_hz = *v;
-    if (auto v = test.Integer("batches")) {
+    if (auto v = test.Number("settle_s", s.test.settle_s)) s.test.settle_s = *v;
+    if (auto v = test.Number("record_s", s.test.record_s)) s.test.record_s = *v;
+    if (auto v = test.Number("sample_rate_hz", s.test.sample_rate_hz)) s.test.sample_rate_hz = *v;
+    if (auto v = test.Integer("batches", s.batches)) {
       if (*v < 2 || *v > 1000) test.Fail("batches", "must be 2 to 1000");
       s.batches = static_cast<int>(*v);
     }

@@ -23,6 +23,10 @@
 #include "gyrolab/scenario/accel_sections.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelThresholdScenario {
@@ -45,6 +49,7 @@ struct AccelThresholdScenario {
 // per kg), trial loads 200 ... 20 g, sensitivity from 30° with the same loads.
 AccelThresholdScenario DefaultAccelThresholdScenario();
 // Throws ConfigError "file:line:column: key: what is wrong".
+AccelThresholdScenario ParseAccelThresholdScenario(const scenario::ScenarioDocument& doc);
 AccelThresholdScenario ParseAccelThresholdScenario(std::string_view text,
                                                    const std::string& source);
 

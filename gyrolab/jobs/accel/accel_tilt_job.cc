@@ -10,6 +10,7 @@
 #include "gyrolab/core/units.h"
 #include "gyrolab/instruments/accel/accel_turn_on.h"
 #include "gyrolab/instruments/accel/captured_pendulous_accel.h"
+#include "gyrolab/jobs/truth.h"
 #include "gyrolab/lab/dividing_head.h"
 #include "gyrolab/lab/rig.h"
 #include "gyrolab/procedures/run.h"
@@ -58,16 +59,14 @@ red::DialRecordOptions RecordOptions(const AccelTiltScenario& s) {
 }
 
 // Truth of each figure: the figure of the same name reduced from the truth run.
-Figures WithTruth(Figures measured, const Figures& truth, bool all = true,
-                  const std::vector<std::string>& names = {}) {
-  for (Figure& f : measured) {
-    bool wanted = all;
-    for (const auto& n : names) wanted = wanted || f.name == n;
-    if (!wanted) continue;
-    for (const Figure& t : truth) {
-      if (t.name == f.name) f.truth = t.value;
-    }
-  }
+Figures WithTruth(Figures measured, const Figures& truth) {
+  CopyTruthsByName(measured, truth);
+  return measured;
+}
+// As WithTruth, for the figures named in `only` (the others are properties of the record).
+Figures WithTruthOf(Figures measured, const Figures& truth,
+                    std::initializer_list<std::string_view> only) {
+  CopyTruthsOfNames(measured, truth, only);
   return measured;
 }
 
@@ -160,8 +159,8 @@ AccelTiltJobResult RunAccelTiltJob(const AccelTiltScenario& s) {
     }
     const red::DayToDayStability d = red::ReduceDayToDay(sessions);
     AppendPrefixed(result.figures,
-                   WithTruth(d.ToFigures(), red::ReduceDayToDay(truths).ToFigures(), false,
-                             {"B1_mean", "B1_stability", "S_mean", "S_stability", "V_stability"}),
+                   WithTruthOf(d.ToFigures(), red::ReduceDayToDay(truths).ToFigures(),
+                               {"B1_mean", "B1_stability", "S_mean", "S_stability", "V_stability"}),
                    "day_to_day");
     for (std::size_t k = 0; k < sessions.size(); ++k) {
       AppendPrefixed(result.figures, StartFigures(sessions[k].tilt, truths[k].tilt),
@@ -201,8 +200,7 @@ AccelTiltJobResult RunAccelTiltJob(const AccelTiltScenario& s) {
     const red::ContinuousZeroStability truth =
         red::ReduceContinuousZero(Simulate(s, p, axis, procedure, seed, true),
                                   tilt.truth.scale_factor.value, RecordOptions(s));
-    AppendPrefixed(result.figures,
-                   WithTruth(c.ToFigures(), truth.ToFigures(), false, {"V_cont_mean"}),
+    AppendPrefixed(result.figures, WithTruthOf(c.ToFigures(), truth.ToFigures(), {"V_cont_mean"}),
                    "continuous");
   }
 
@@ -216,16 +214,13 @@ namespace {
 JobOutput Output(AccelTiltScenario scenario, std::optional<std::uint64_t> seed) {
   if (seed) scenario.seed = *seed;
   AccelTiltJobResult result = RunAccelTiltJob(scenario);
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = scenario.procedure;
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, scenario.procedure, scenario.seed);
   out.notes = result.notes;
   const auto& p = scenario.accelerometer.parameters;
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}, rung {}: dividing-head tests of a pendulous "
       "accelerometer (S = {:.4f} mA/g), tilt about {}",
-      scenario.site.latitude_rad * 180.0 / 3.14159265358979323846, scenario.seed,
+      units::DegreesFromRadians(scenario.site.latitude_rad), scenario.seed,
       scenario.accelerometer.rung, p.ScaleFactorMilliampPerG(),
       scenario.tilt_about_pa ? "PA" : "HA");
   if (scenario.procedure == "accel-acceptance") {
@@ -239,14 +234,14 @@ JobOutput Output(AccelTiltScenario scenario, std::optional<std::uint64_t> seed) 
 
 }  // namespace
 
-JobOutput RunAccelTiltScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelTiltScenario(const scenario::ScenarioDocument& doc,
                                std::optional<std::uint64_t> seed) {
-  return Output(ParseAccelTiltScenario(text, source, false), seed);
+  return Output(ParseAccelTiltScenario(doc, false), seed);
 }
 
-JobOutput RunAccelAcceptanceScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelAcceptanceScenario(const scenario::ScenarioDocument& doc,
                                      std::optional<std::uint64_t> seed) {
-  return Output(ParseAccelTiltScenario(text, source, true), seed);
+  return Output(ParseAccelTiltScenario(doc, true), seed);
 }
 
 }  // namespace gyrolab::jobs

@@ -19,6 +19,10 @@
 #include "gyrolab/jobs/job_registry.h"
 #include "gyrolab/records/test_record.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelTiltJobResult {
@@ -32,9 +36,9 @@ struct AccelTiltJobResult {
 // Throws ParameterError for an inconsistent scenario (e.g. currents beyond the capture range).
 AccelTiltJobResult RunAccelTiltJob(const AccelTiltScenario& scenario);
 
-JobOutput RunAccelTiltScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelTiltScenario(const scenario::ScenarioDocument& doc,
                                std::optional<std::uint64_t> seed);
-JobOutput RunAccelAcceptanceScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelAcceptanceScenario(const scenario::ScenarioDocument& doc,
                                      std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

@@ -6,6 +6,8 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/scenario/accel_dividing_head.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -14,7 +16,7 @@ namespace u = gyrolab::units;
 
 AccelTiltScenario DefaultAccelTiltScenario(bool acceptance) {
   AccelTiltScenario s;
-  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.site = scenario::LabSite();
   s.simulator.step_ns = 1'000'000;  // rung 1 has no dynamics: 1 ms steps
   if (acceptance) {
     s.name = "acceptance test of an inertial-grade accelerometer on the dividing head";
@@ -32,14 +34,14 @@ AccelTiltScenario DefaultAccelTiltScenario(bool acceptance) {
 
 AccelTiltScenario ParseAccelTiltScenario(std::string_view text, const std::string& source,
                                          bool acceptance) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseAccelTiltScenario(scenario::ParseScenarioDocument(text, source), acceptance);
+}
+
+AccelTiltScenario ParseAccelTiltScenario(const scenario::ScenarioDocument& doc, bool acceptance) {
+  const toml::table& root = doc.root;
   AccelTiltScenario s = DefaultAccelTiltScenario(acceptance);
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, s.procedure, s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), s.procedure, header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, s.procedure, s.name, s.seed, s.site);
   scenario::ReadAccelerometer(top.Table("accelerometer"), s.accelerometer);
   // The rung-3 loop (500 Hz) needs 10 µs RK4 steps; rung 1 has no dynamics. [simulation]
   // step_us overrides either.
@@ -49,19 +51,19 @@ AccelTiltScenario ParseAccelTiltScenario(std::string_view text, const std::strin
 
   scenario::TomlTableReader test = top.Table("test");
   if (test.present()) {
-    if (auto v = test.Number("settle_s")) s.dial.settle_s = *v;
-    if (auto v = test.Number("record_s")) s.dial.record_s = *v;
-    if (auto v = test.Number("sample_rate_hz")) s.dial.sample_rate_hz = *v;
-    if (auto v = test.Integer("batches")) {
+    if (auto v = test.Number("settle_s", s.dial.settle_s)) s.dial.settle_s = *v;
+    if (auto v = test.Number("record_s", s.dial.record_s)) s.dial.record_s = *v;
+    if (auto v = test.Number("sample_rate_hz", s.dial.sample_rate_hz)) s.dial.sample_rate_hz = *v;
+    if (auto v = test.Integer("batches", s.batches)) {
       if (*v < 2 || *v > 1000) test.Fail("batches", "must be 2 to 1000");
       s.batches = static_cast<int>(*v);
     }
-    if (auto v = test.Boolean("hinge")) s.hinge = *v;
-    if (auto v = test.Integer("cold_starts")) {
+    if (auto v = test.Boolean("hinge", s.hinge)) s.hinge = *v;
+    if (auto v = test.Integer("cold_starts", s.cold_starts)) {
       if (*v < 1 || *v > 1000) test.Fail("cold_starts", "must be 1 to 1000");
       s.cold_starts = static_cast<int>(*v);
     }
-    if (auto v = test.NumberArray("soak_temperatures_K")) {
+    if (auto v = test.NumberArray("soak_temperatures_K", s.soak_temperatures_K)) {
       for (double t : *v) {
         if (!(t > 0 && t < 1000)) test.Fail("soak_temperatures_K", "must be in (0, 1000) K");
       }
@@ -69,7 +71,7 @@ AccelTiltScenario ParseAccelTiltScenario(std::string_view text, const std::strin
         test.Fail("soak_temperatures_K", "needs 2 or more temperatures (or none)");
       s.soak_temperatures_K = *v;
     }
-    if (auto v = test.Integer("continuous_stretches")) {
+    if (auto v = test.Integer("continuous_stretches", s.continuous_stretches)) {
       if (*v != 0 && (*v < 2 || *v > 10000)) {
         test.Fail("continuous_stretches", "must be 0 (no continuous run) or 2 to 10000");
       }

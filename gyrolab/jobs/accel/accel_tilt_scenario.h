@@ -30,6 +30,10 @@
 #include "gyrolab/scenario/accel_sections.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelTiltScenario {
@@ -57,6 +61,7 @@ struct AccelTiltScenario {
 AccelTiltScenario DefaultAccelTiltScenario(bool acceptance);
 
 // Throws ConfigError "file:line:column: key: what is wrong".
+AccelTiltScenario ParseAccelTiltScenario(const scenario::ScenarioDocument& doc, bool acceptance);
 AccelTiltScenario ParseAccelTiltScenario(std::string_view text, const std::string& source,
                                          bool acceptance);
 

@@ -102,16 +102,13 @@ AccelTransientJobResult RunAccelTransientJob(const AccelTransientScenario& s) {
   return result;
 }
 
-JobOutput RunAccelTransientScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelTransientScenario(const scenario::ScenarioDocument& doc,
                                     std::optional<std::uint64_t> seed) {
-  AccelTransientScenario scenario = ParseAccelTransientScenario(text, source);
+  AccelTransientScenario scenario = ParseAccelTransientScenario(doc);
   if (seed) scenario.seed = *seed;
   AccelTransientJobResult result = RunAccelTransientJob(scenario);
   const bool release = scenario.test.input == procedures::TransientInput::kRelease;
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = scenario.procedure;
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, scenario.procedure, scenario.seed);
   out.notes = result.notes;
   out.summary = fmt::format(
       "seed {}, rung 3: transient response of a pendulous accelerometer (loop {:.4g} Hz), {} × "

@@ -21,6 +21,10 @@
 #include "gyrolab/records/test_record.h"
 #include "gyrolab/reduction/accel/transient_response.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelTransientJobResult {
@@ -44,7 +48,7 @@ records::TestRecord SimulateAccelTransient(const AccelTransientScenario& s, bool
 
 AccelTransientJobResult RunAccelTransientJob(const AccelTransientScenario& scenario);
 
-JobOutput RunAccelTransientScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelTransientScenario(const scenario::ScenarioDocument& doc,
                                     std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

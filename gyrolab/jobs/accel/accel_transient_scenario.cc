@@ -6,6 +6,8 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -22,7 +24,7 @@ double HoldTorque(const instruments::PendulousAccelParameters& p, double factor)
 
 AccelTransientScenario DefaultAccelTransientScenario() {
   AccelTransientScenario s;
-  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.site = scenario::LabSite();
   s.accelerometer.rung = 3;
   s.simulator.step_ns = 10'000;  // the 500 Hz loop and its stops (ω_s = 10 ω_n) need 10 µs
   s.test.hold_torque = HoldTorque(s.accelerometer.parameters, s.hold_torque_factor);
@@ -31,14 +33,13 @@ AccelTransientScenario DefaultAccelTransientScenario() {
 
 AccelTransientScenario ParseAccelTransientScenario(std::string_view text,
                                                    const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseAccelTransientScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+AccelTransientScenario ParseAccelTransientScenario(const scenario::ScenarioDocument& doc) {
   AccelTransientScenario s = DefaultAccelTransientScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, s.procedure, s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), s.procedure, header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, s.procedure, s.name, s.seed, s.site);
   scenario::TomlTableReader accel = top.Table("accelerometer");
   scenario::ReadAccelerometer(accel, s.accelerometer);
   if (s.accelerometer.rung != 3) {
@@ -59,13 +60,13 @@ AccelTransientScenario ParseAccelTransientScenario(std::string_view text,
         test.Fail("input", "must be \"release\" (off the stops) or \"tilt-step\"");
       }
     }
-    if (auto v = test.String("ia")) {
+    if (auto v = test.String("ia", ia)) {
       if (*v != "up" && *v != "down" && *v != "horizontal") {
         test.Fail("ia", "must be \"up\", \"down\" or \"horizontal\"");
       }
       ia = *v;
     }
-    if (auto v = test.Number("hold_torque_factor")) {
+    if (auto v = test.Number("hold_torque_factor", s.hold_torque_factor)) {
       if (!(std::fabs(*v) > 1.0 && std::fabs(*v) <= 100.0)) {
         test.Fail("hold_torque_factor",
                   "|factor| must be in (1, 100]: a smaller torque cannot hold the pendulum on its "
@@ -76,11 +77,11 @@ AccelTransientScenario ParseAccelTransientScenario(std::string_view text,
     scenario::ReadSi(test, "settle_ms", u::ms, s.test.settle_s, scenario::Rule::kPositive);
     scenario::ReadSi(test, "hold_ms", u::ms, s.test.hold_s, scenario::Rule::kPositive);
     scenario::ReadSi(test, "response_ms", u::ms, s.test.response_s, scenario::Rule::kPositive);
-    if (auto v = test.Number("sample_rate_hz")) {
+    if (auto v = test.Number("sample_rate_hz", s.test.sample_rate_hz)) {
       if (!(*v >= 100 && *v <= 1e6)) test.Fail("sample_rate_hz", "must be 100 to 1e6 Hz");
       s.test.sample_rate_hz = *v;
     }
-    if (auto v = test.Integer("repeats")) {
+    if (auto v = test.Integer("repeats", s.test.repeats)) {
       if (*v < 1 || *v > 1000) test.Fail("repeats", "must be 1 to 1000");
       s.test.repeats = static_cast<int>(*v);
     }

@@ -22,6 +22,10 @@
 #include "gyrolab/scenario/accel_sections.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelTransientScenario {
@@ -44,6 +48,7 @@ double HoldTorque(const instruments::PendulousAccelParameters& p, double factor)
 // The inertial preset at rung 3, IA up, released 5 times from the + stop, 20 kHz.
 AccelTransientScenario DefaultAccelTransientScenario();
 // Throws ConfigError naming the key.
+AccelTransientScenario ParseAccelTransientScenario(const scenario::ScenarioDocument& doc);
 AccelTransientScenario ParseAccelTransientScenario(std::string_view text,
                                                    const std::string& source);
 

@@ -108,21 +108,18 @@ AccelVibrationJobResult RunAccelVibrationJob(const AccelVibrationScenario& s) {
   return result;
 }
 
-JobOutput RunAccelVibrationScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelVibrationScenario(const scenario::ScenarioDocument& doc,
                                     std::optional<std::uint64_t> seed) {
-  AccelVibrationScenario scenario = ParseAccelVibrationScenario(text, source);
+  AccelVibrationScenario scenario = ParseAccelVibrationScenario(doc);
   if (seed) scenario.seed = *seed;
   AccelVibrationJobResult result = RunAccelVibrationJob(scenario);
   const auto& p = scenario.accelerometer.parameters;
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = scenario.procedure;
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, scenario.procedure, scenario.seed);
   out.notes = result.notes;
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}, rung 3: vibration-induced error of a pendulous "
       "accelerometer on the shaker (loop {:.4g} Hz, damping {:.3g}), {} dwells, 1 g along IA",
-      scenario.site.latitude_rad * 180.0 / std::numbers::pi, scenario.seed,
+      u::DegreesFromRadians(scenario.site.latitude_rad), scenario.seed,
       p.LoopNaturalFrequency() / (2 * std::numbers::pi), p.LoopDampingRatio(),
       result.reduced.segments.size());
   out.details["loop_natural_frequency_hz"] = p.LoopNaturalFrequency() / (2 * std::numbers::pi);

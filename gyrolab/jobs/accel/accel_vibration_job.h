@@ -18,6 +18,10 @@
 #include "gyrolab/records/test_record.h"
 #include "gyrolab/reduction/accel/vibration_rectification.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelVibrationJobResult {
@@ -33,7 +37,7 @@ reduction::accel::VibrationRectificationOptions AccelVibrationReductionOptions(
     const AccelVibrationScenario& scenario);
 AccelVibrationJobResult RunAccelVibrationJob(const AccelVibrationScenario& scenario);
 
-JobOutput RunAccelVibrationScenario(std::string_view text, const std::string& source,
+JobOutput RunAccelVibrationScenario(const scenario::ScenarioDocument& doc,
                                     std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

@@ -5,6 +5,8 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -13,7 +15,7 @@ namespace u = gyrolab::units;
 
 AccelVibrationScenario DefaultAccelVibrationScenario() {
   AccelVibrationScenario s;
-  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.site = scenario::LabSite();
   s.accelerometer.rung = 3;
   s.accelerometer.parameters.markov_sigma = 0.0;
   s.simulator.step_ns = 10'000;
@@ -22,14 +24,13 @@ AccelVibrationScenario DefaultAccelVibrationScenario() {
 
 AccelVibrationScenario ParseAccelVibrationScenario(std::string_view text,
                                                    const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseAccelVibrationScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+AccelVibrationScenario ParseAccelVibrationScenario(const scenario::ScenarioDocument& doc) {
   AccelVibrationScenario s = DefaultAccelVibrationScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, s.procedure, s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), s.procedure, header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, s.procedure, s.name, s.seed, s.site);
   scenario::TomlTableReader accel = top.Table("accelerometer");
   scenario::ReadAccelerometer(accel, s.accelerometer);
   if (s.accelerometer.rung != 3) {
@@ -47,7 +48,7 @@ AccelVibrationScenario ParseAccelVibrationScenario(std::string_view text,
         s.test.angles_rad.push_back((a * u::deg).si());
       }
     }
-    if (auto v = test.NumberArray("frequencies_hz")) {
+    if (auto v = test.NumberArray("frequencies_hz", s.test.frequencies_hz)) {
       if (v->empty()) test.Fail("frequencies_hz", "needs at least one frequency");
       for (double f : *v) {
         if (!(f > 0 && f <= 1e5)) test.Fail("frequencies_hz", "each must be in (0, 1e5] Hz");
@@ -62,14 +63,14 @@ AccelVibrationScenario ParseAccelVibrationScenario(std::string_view text,
         s.test.amplitudes_mps2.push_back((a * u::g0).si());
       }
     }
-    if (auto v = test.Boolean("cross_axis")) s.test.cross_axis = *v;
+    if (auto v = test.Boolean("cross_axis", s.test.cross_axis)) s.test.cross_axis = *v;
     scenario::ReadSi(test, "settle_s", u::s, s.test.settle_s, scenario::Rule::kPositive);
     scenario::ReadSi(test, "record_s", u::s, s.test.record_s, scenario::Rule::kPositive);
-    if (auto v = test.Number("sample_rate_hz")) {
+    if (auto v = test.Number("sample_rate_hz", s.test.sample_rate_hz)) {
       if (!(*v > 0)) test.Fail("sample_rate_hz", "must be > 0");
       s.test.sample_rate_hz = *v;
     }
-    if (auto v = test.Integer("batches")) {
+    if (auto v = test.Integer("batches", s.batches)) {
       if (*v < 2 || *v > 1000) test.Fail("batches", "must be 2 to 1000");
       s.batches = static_cast<int>(*v);
     }

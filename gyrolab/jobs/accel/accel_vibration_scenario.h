@@ -19,6 +19,10 @@
 #include "gyrolab/scenario/accel_sections.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AccelVibrationScenario {
@@ -37,6 +41,7 @@ struct AccelVibrationScenario {
 AccelVibrationScenario DefaultAccelVibrationScenario();
 
 // Throws ConfigError "file:line:column: key: what is wrong".
+AccelVibrationScenario ParseAccelVibrationScenario(const scenario::ScenarioDocument& doc);
 AccelVibrationScenario ParseAccelVibrationScenario(std::string_view text,
                                                    const std::string& source);
 

@@ -14,6 +14,8 @@
 #include "gyrolab/jobs/gyro/six_position_job.h"
 #include "gyrolab/jobs/gyro/six_position_scenario.h"
 #include "gyrolab/jobs/gyro/tumble_job.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 
 namespace gyrolab::jobs {
 namespace {
@@ -29,7 +31,7 @@ bool AcceptanceResult::pass() const { return AllPass(verdicts); }
 AcceptanceScenario DefaultAcceptanceScenario() {
   AcceptanceScenario s;
   s.gyro = instruments::NavigationGradeFloatedGyro();
-  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.site = scenario::LabSite();
   // Acceptance limits of a navigation-grade floated gyro (drift in deg/h, K in deg/h/mA).
   s.limits = {
       Limit("six_position.K", 0.59, 0.61),
@@ -141,22 +143,26 @@ AcceptanceResult RunAcceptance(const AcceptanceScenario& s) {
 std::string AcceptanceTable(const AcceptanceResult& r) { return VerdictTable(r.verdicts); }
 
 AcceptanceScenario ParseAcceptanceScenario(std::string_view text, const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseAcceptanceScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+AcceptanceScenario ParseAcceptanceScenario(const scenario::ScenarioDocument& doc) {
+  const toml::table& root = doc.root;
   AcceptanceScenario s = DefaultAcceptanceScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ReadScenarioHeader(top.Table("scenario"), "gyro-acceptance", s.header);
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, "gyro-acceptance", s.header.name, s.header.seed, s.site);
   scenario::ReadGyro(top.Table("gyro"), s.gyro);
   ReadRateGyro(top.Table("rate_gyro"), s.rate_gyro);
   scenario::TomlTableReader tests = top.Table("tests");
   if (tests.present()) {
-    if (auto v = tests.Boolean("six_position")) s.six_position = *v;
-    if (auto v = tests.Boolean("tumble")) s.tumble = *v;
-    if (auto v = tests.Boolean("rate_table")) s.rate_table = *v;
-    if (auto v = tests.Boolean("drift_run")) s.drift_run = *v;
-    if (auto v = tests.Boolean("servo")) s.servo = *v;
-    if (auto v = tests.Boolean("frequency_response")) s.frequency_response = *v;
-    if (auto v = tests.Boolean("step_response")) s.step_response = *v;
+    if (auto v = tests.Boolean("six_position", s.six_position)) s.six_position = *v;
+    if (auto v = tests.Boolean("tumble", s.tumble)) s.tumble = *v;
+    if (auto v = tests.Boolean("rate_table", s.rate_table)) s.rate_table = *v;
+    if (auto v = tests.Boolean("drift_run", s.drift_run)) s.drift_run = *v;
+    if (auto v = tests.Boolean("servo", s.servo)) s.servo = *v;
+    if (auto v = tests.Boolean("frequency_response", s.frequency_response))
+      s.frequency_response = *v;
+    if (auto v = tests.Boolean("step_response", s.step_response)) s.step_response = *v;
     tests.Finish();
   }
   if (auto limits = ReadLimits(root, top)) s.limits = std::move(*limits);
@@ -167,15 +173,12 @@ AcceptanceScenario ParseAcceptanceScenario(std::string_view text, const std::str
 JobOutput AcceptanceOutput(AcceptanceScenario scenario, std::optional<std::uint64_t> seed) {
   if (seed) scenario.header.seed = *seed;
   AcceptanceResult result = RunAcceptance(scenario);
-  JobOutput out;
-  out.name = scenario.header.name;
-  out.procedure = "gyro-acceptance";
-  out.seed = scenario.header.seed;
+  JobOutput out = StartJobOutput(scenario.header.name, "gyro-acceptance", scenario.header.seed);
   out.notes = result.notes;
   out.summary = fmt::format(
       "site latitude {:.4f}°, seed {}: six-position rate, tumble, rate-table, drift-run "
       "and servo tests of one gyro, dynamic tests of a rate gyro\n\n{}",
-      scenario.site.latitude_rad * 180.0 / 3.14159265358979323846, scenario.header.seed,
+      units::DegreesFromRadians(scenario.site.latitude_rad), scenario.header.seed,
       AcceptanceTable(result));
   out.details["acceptance"] = VerdictsJson(result.verdicts);
   out.figures = std::move(result.figures);
@@ -183,9 +186,9 @@ JobOutput AcceptanceOutput(AcceptanceScenario scenario, std::optional<std::uint6
   return out;
 }
 
-JobOutput RunAcceptanceJob(std::string_view text, const std::string& source,
+JobOutput RunAcceptanceJob(const scenario::ScenarioDocument& doc,
                            std::optional<std::uint64_t> seed) {
-  return AcceptanceOutput(ParseAcceptanceScenario(text, source), seed);
+  return AcceptanceOutput(ParseAcceptanceScenario(doc), seed);
 }
 
 }  // namespace gyrolab::jobs

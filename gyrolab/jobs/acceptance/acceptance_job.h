@@ -21,6 +21,10 @@
 #include "gyrolab/jobs/job_registry.h"
 #include "gyrolab/scenario/sections.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct AcceptanceScenario {
@@ -36,6 +40,7 @@ struct AcceptanceScenario {
 
 // The navigation-grade floated gyro at the test lab (40.88° N) with its acceptance limits.
 AcceptanceScenario DefaultAcceptanceScenario();
+AcceptanceScenario ParseAcceptanceScenario(const scenario::ScenarioDocument& doc);
 AcceptanceScenario ParseAcceptanceScenario(std::string_view text, const std::string& source);
 
 struct AcceptanceResult {
@@ -52,7 +57,7 @@ AcceptanceResult RunAcceptance(const AcceptanceScenario& scenario);
 // The verdict table for people: figure, value, unit, limit, PASS/FAIL.
 std::string AcceptanceTable(const AcceptanceResult& result);
 
-JobOutput RunAcceptanceJob(std::string_view text, const std::string& source,
+JobOutput RunAcceptanceJob(const scenario::ScenarioDocument& doc,
                            std::optional<std::uint64_t> seed);
 JobOutput AcceptanceOutput(AcceptanceScenario scenario, std::optional<std::uint64_t> seed);
 

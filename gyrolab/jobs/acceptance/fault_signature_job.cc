@@ -11,6 +11,8 @@
 #include "gyrolab/lab/rig.h"
 #include "gyrolab/lab/tumble_table.h"
 #include "gyrolab/procedures/run.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 
 namespace gyrolab::jobs {
 namespace {
@@ -26,7 +28,7 @@ FaultSignatureScenario DefaultFaultSignatureScenario() {
   FaultSignatureScenario s;
   s.gyro = instruments::NavigationGradeFloatedGyro();
   s.gyro.noise_period_s = 0.1;
-  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.site = scenario::LabSite();
   // A mass shift: the handbook's fig 26.
   s.faults.mass_shift.drift_step = (0.06 * u::deg_per_h).si();
   return s;
@@ -83,11 +85,14 @@ FaultSignatureResult RunFaultSignature(const FaultSignatureScenario& s) {
 
 FaultSignatureScenario ParseFaultSignatureScenario(std::string_view text,
                                                    const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseFaultSignatureScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+FaultSignatureScenario ParseFaultSignatureScenario(const scenario::ScenarioDocument& doc) {
+  const std::string& source = doc.source;
   FaultSignatureScenario s = DefaultFaultSignatureScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ReadScenarioHeader(top.Table("scenario"), "fault-signature", s.header);
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, "fault-signature", s.header.name, s.header.seed, s.site);
   scenario::ReadGyro(top.Table("gyro"), s.gyro);
   scenario::TomlTableReader f = top.Table("faults");
   if (f.present()) {
@@ -105,11 +110,12 @@ FaultSignatureScenario ParseFaultSignatureScenario(std::string_view text,
                      scenario::Rule::kPositive);
     scenario::ReadSi(f, "gas_bubble_angle_deg", u::deg, x.gas_bubble.trigger_angle_rad);
     scenario::ReadSi(f, "mass_shift_step_deg_per_h", u::deg_per_h, x.mass_shift.drift_step);
-    if (auto v = f.Number("mass_shift_threshold_g")) {
+    if (auto v = f.Number("mass_shift_threshold_g", x.mass_shift.threshold)) {
       if (!(*v > 0 && *v < 1)) f.Fail("mass_shift_threshold_g", "must be in (0, 1) g");
       x.mass_shift.threshold = *v;
     }
-    if (auto v = f.Number("flotation_offset_K")) x.flotation.temperature_offset_K = *v;
+    if (auto v = f.Number("flotation_offset_K", x.flotation.temperature_offset_K))
+      x.flotation.temperature_offset_K = *v;
     scenario::ReadSi(f, "flotation_drift_deg_per_h_per_K", u::deg_per_h,
                      x.flotation.drift_per_kelvin);
     scenario::ReadSi(f, "flotation_decay_s", u::s, x.flotation.decay_s, scenario::Rule::kPositive);
@@ -117,7 +123,7 @@ FaultSignatureScenario ParseFaultSignatureScenario(std::string_view text,
   }
   scenario::TomlTableReader p = top.Table("procedure");
   if (p.present()) {
-    if (auto v = p.Integer("cycles")) {
+    if (auto v = p.Integer("cycles", s.cycles)) {
       if (*v < 2 || *v > 100) p.Fail("cycles", "must be between 2 and 100");
       s.cycles = static_cast<int>(*v);
     }
@@ -129,7 +135,7 @@ FaultSignatureScenario ParseFaultSignatureScenario(std::string_view text,
   scenario::TomlTableReader d = top.Table("diagnosis");
   if (d.present()) {
     scenario::ReadSi(d, "window_s", u::s, s.diagnosis.window_s, scenario::Rule::kPositive);
-    if (auto v = d.Number("significance")) s.diagnosis.significance = *v;
+    if (auto v = d.Number("significance", s.diagnosis.significance)) s.diagnosis.significance = *v;
     scenario::ReadSi(d, "anisoelastic_limit_deg_per_h", u::deg_per_h,
                      s.diagnosis.anisoelastic_limit, scenario::Rule::kNonNegative);
     d.Finish();
@@ -149,15 +155,12 @@ FaultSignatureScenario ParseFaultSignatureScenario(std::string_view text,
   return s;
 }
 
-JobOutput RunFaultSignatureJob(std::string_view text, const std::string& source,
+JobOutput RunFaultSignatureJob(const scenario::ScenarioDocument& doc,
                                std::optional<std::uint64_t> seed) {
-  FaultSignatureScenario s = ParseFaultSignatureScenario(text, source);
+  FaultSignatureScenario s = ParseFaultSignatureScenario(doc);
   if (seed) s.header.seed = *seed;
   FaultSignatureResult r = RunFaultSignature(s);
-  JobOutput out;
-  out.name = s.header.name;
-  out.procedure = "fault-signature";
-  out.seed = s.header.seed;
+  JobOutput out = StartJobOutput(s.header.name, "fault-signature", s.header.seed);
   out.figures = std::move(r.figures);
   nlohmann::json findings = nlohmann::json::array();
   for (const auto& f : r.diagnosis.findings) {

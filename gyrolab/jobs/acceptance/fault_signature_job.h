@@ -17,6 +17,10 @@
 #include "gyrolab/reduction/series/drift/drift_signature.h"
 #include "gyrolab/scenario/sections.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct FaultSignatureScenario {
@@ -33,6 +37,7 @@ struct FaultSignatureScenario {
 };
 
 FaultSignatureScenario DefaultFaultSignatureScenario();
+FaultSignatureScenario ParseFaultSignatureScenario(const scenario::ScenarioDocument& doc);
 FaultSignatureScenario ParseFaultSignatureScenario(std::string_view text,
                                                    const std::string& source);
 
@@ -42,7 +47,7 @@ struct FaultSignatureResult {
 };
 FaultSignatureResult RunFaultSignature(const FaultSignatureScenario& scenario);
 
-JobOutput RunFaultSignatureJob(std::string_view text, const std::string& source,
+JobOutput RunFaultSignatureJob(const scenario::ScenarioDocument& doc,
                                std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

@@ -17,6 +17,8 @@
 #include "gyrolab/records/six_position.h"
 #include "gyrolab/reduction/gyro/six_position_rate.h"
 #include "gyrolab/reduction/series/drift/drift_statistics.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 
 namespace gyrolab::jobs {
 namespace {
@@ -84,7 +86,7 @@ PopulationScenario DefaultPopulationScenario() {
   s.nominal.angle_random_walk = (0.0002 * u::deg_per_sqrt_h).si();
   s.nominal.markov_sigma = 0.0;
   s.nominal.noise_period_s = 0.1;
-  s.stand.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.stand.site = scenario::LabSite();
   auto& t = s.tolerances;
   t.fixed_drift = (0.3 * u::deg_per_h).si();
   t.mass_unbalance_ia = (0.5 * u::deg_per_h_per_g).si();
@@ -229,11 +231,14 @@ PopulationResult RunPopulation(const PopulationScenario& scenario) {
 }
 
 PopulationScenario ParsePopulationScenario(std::string_view text, const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParsePopulationScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+PopulationScenario ParsePopulationScenario(const scenario::ScenarioDocument& doc) {
+  const std::string& source = doc.source;
   PopulationScenario s = DefaultPopulationScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ReadScenarioHeader(top.Table("scenario"), "gyro-population", s.header);
-  scenario::ReadSite(top.Table("site"), s.stand.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, "gyro-population", s.header.name, s.header.seed, s.stand.site);
   scenario::ReadGyro(top.Table("gyro"), s.nominal);
   scenario::TomlTableReader t = top.Table("tolerances");
   if (t.present()) {
@@ -246,7 +251,7 @@ PopulationScenario ParsePopulationScenario(std::string_view text, const std::str
                      tol.mass_unbalance_sa, scenario::Rule::kNonNegative);
     scenario::ReadSi(t, "torquer_scale_factor_ppm", u::ppm, tol.torquer_scale_factor_relative,
                      scenario::Rule::kNonNegative);
-    if (auto v = t.Number("angle_random_walk_log_sigma")) {
+    if (auto v = t.Number("angle_random_walk_log_sigma", tol.angle_random_walk_log_sigma)) {
       if (*v < 0 || *v > 3) t.Fail("angle_random_walk_log_sigma", "must be between 0 and 3");
       tol.angle_random_walk_log_sigma = *v;
     }
@@ -260,11 +265,11 @@ PopulationScenario ParsePopulationScenario(std::string_view text, const std::str
   }
   scenario::TomlTableReader lot = top.Table("population");
   if (lot.present()) {
-    if (auto v = lot.Integer("gyros")) {
+    if (auto v = lot.Integer("gyros", s.gyros)) {
       if (*v < 2 || *v > 100000) lot.Fail("gyros", "must be between 2 and 100000");
       s.gyros = static_cast<int>(*v);
     }
-    if (auto v = lot.Integer("days")) {
+    if (auto v = lot.Integer("days", s.days)) {
       if (*v < 2 || *v > 1000) lot.Fail("days", "must be between 2 and 1000 cold restarts");
       s.days = static_cast<int>(*v);
     }
@@ -274,9 +279,11 @@ PopulationScenario ParsePopulationScenario(std::string_view text, const std::str
     }
     scenario::ReadSi(lot, "short_term_sample_s", u::s, s.short_term_sample_s,
                      scenario::Rule::kPositive);
-    if (auto v = lot.NumberArray("short_term_edges_deg_per_h")) s.short_term_edges_deg_per_h = *v;
-    if (auto v = lot.NumberArray("day_to_day_edges_deg_per_h")) s.day_to_day_edges_deg_per_h = *v;
-    if (auto v = lot.Number("class_resolution_deg_per_h")) {
+    if (auto v = lot.NumberArray("short_term_edges_deg_per_h", s.short_term_edges_deg_per_h))
+      s.short_term_edges_deg_per_h = *v;
+    if (auto v = lot.NumberArray("day_to_day_edges_deg_per_h", s.day_to_day_edges_deg_per_h))
+      s.day_to_day_edges_deg_per_h = *v;
+    if (auto v = lot.Number("class_resolution_deg_per_h", s.class_resolution_deg_per_h)) {
       if (*v <= 0) lot.Fail("class_resolution_deg_per_h", "must be > 0");
       s.class_resolution_deg_per_h = *v;
     }
@@ -284,9 +291,12 @@ PopulationScenario ParsePopulationScenario(std::string_view text, const std::str
   }
   scenario::TomlTableReader procedure = top.Table("procedure");
   if (procedure.present()) {
-    if (auto v = procedure.Number("settle_s")) s.six_position.settle_s = *v;
-    if (auto v = procedure.Number("record_s")) s.six_position.record_s = *v;
-    if (auto v = procedure.Number("sample_rate_hz")) s.six_position.sample_rate_hz = *v;
+    if (auto v = procedure.Number("settle_s", s.six_position.settle_s))
+      s.six_position.settle_s = *v;
+    if (auto v = procedure.Number("record_s", s.six_position.record_s))
+      s.six_position.record_s = *v;
+    if (auto v = procedure.Number("sample_rate_hz", s.six_position.sample_rate_hz))
+      s.six_position.sample_rate_hz = *v;
     procedure.Finish();
   }
   top.Finish();
@@ -303,15 +313,12 @@ PopulationScenario ParsePopulationScenario(std::string_view text, const std::str
   return s;
 }
 
-JobOutput RunPopulationJob(std::string_view text, const std::string& source,
+JobOutput RunPopulationJob(const scenario::ScenarioDocument& doc,
                            std::optional<std::uint64_t> seed) {
-  PopulationScenario scenario = ParsePopulationScenario(text, source);
+  PopulationScenario scenario = ParsePopulationScenario(doc);
   if (seed) scenario.header.seed = *seed;
   PopulationResult result = RunPopulation(scenario);
-  JobOutput out;
-  out.name = scenario.header.name;
-  out.procedure = "gyro-population";
-  out.seed = scenario.header.seed;
+  JobOutput out = StartJobOutput(scenario.header.name, "gyro-population", scenario.header.seed);
   out.figures = std::move(result.figures);
   out.summary = fmt::format(
       "{} gyros × {} days (cold restarts), six-position rate test each day, one-hour runs IA "

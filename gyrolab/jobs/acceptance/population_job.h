@@ -19,6 +19,10 @@
 #include "gyrolab/reduction/series/frequency_distribution.h"
 #include "gyrolab/scenario/sections.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct PopulationScenario {
@@ -42,6 +46,7 @@ struct PopulationScenario {
 // spreads of the order of fig 17's.
 PopulationScenario DefaultPopulationScenario();
 // ConfigError "file:line:column: key: ..." for unknown keys and values out of range.
+PopulationScenario ParsePopulationScenario(const scenario::ScenarioDocument& doc);
 PopulationScenario ParsePopulationScenario(std::string_view text, const std::string& source);
 
 struct GyroOfLot {
@@ -60,7 +65,7 @@ struct PopulationResult {
 PopulationResult RunPopulation(const PopulationScenario& scenario);
 
 // The `gyrolab run` job for [scenario] procedure = "gyro-population".
-JobOutput RunPopulationJob(std::string_view text, const std::string& source,
+JobOutput RunPopulationJob(const scenario::ScenarioDocument& doc,
                            std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

@@ -129,15 +129,12 @@ DriftRunJobResult RunDriftRunJob(const DriftRunScenario& s) {
   return out;
 }
 
-JobOutput RunDriftRunScenario(std::string_view text, const std::string& source,
+JobOutput RunDriftRunScenario(const scenario::ScenarioDocument& doc,
                               std::optional<std::uint64_t> seed) {
-  DriftRunScenario scenario = ParseDriftRunScenario(text, source);
+  DriftRunScenario scenario = ParseDriftRunScenario(doc);
   if (seed) scenario.seed = *seed;
   DriftRunJobResult result = RunDriftRunJob(scenario);
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = "drift-run";
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, "drift-run", scenario.seed);
   out.figures = std::move(result.figures);
   out.notes = result.reduction.notes;
   out.summary = fmt::format("{} run(s) of {:.2f} h at {} Hz ({} samples), readings of {} s",

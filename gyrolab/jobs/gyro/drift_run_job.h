@@ -12,6 +12,10 @@
 #include "gyrolab/records/test_record.h"
 #include "gyrolab/reduction/gyro/drift_run.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct DriftRunJobResult {
@@ -33,7 +37,7 @@ DriftRunJobResult RunDriftRunJob(const DriftRunScenario& scenario);
 double ExpectedReadingSigma(const instruments::FloatedGyroParameters& gyro, double tau_s);
 
 // The `gyrolab run` entry of scenario_jobs.cc: parse, simulate, reduce; `seed` overrides.
-JobOutput RunDriftRunScenario(std::string_view text, const std::string& source,
+JobOutput RunDriftRunScenario(const scenario::ScenarioDocument& doc,
                               std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "gyrolab/core/units.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -31,32 +33,31 @@ DriftRunScenario DefaultDriftRunScenario() {
   DriftRunScenario s;
   s.gyro = instruments::NavigationGradeFloatedGyro();
   s.gyro.turn_on_bias_sigma = (0.003 * u::deg_per_h).si();
-  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.site = scenario::LabSite();
   return s;
 }
 
 DriftRunScenario ParseDriftRunScenario(std::string_view text, const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseDriftRunScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+DriftRunScenario ParseDriftRunScenario(const scenario::ScenarioDocument& doc) {
   DriftRunScenario s = DefaultDriftRunScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, "drift-run", s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), "drift-run", header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, "drift-run", s.name, s.seed, s.site);
   scenario::ReadGyro(top.Table("gyro"), s.gyro);
   scenario::TomlTableReader d = top.Table("drift_run");
   if (d.present()) {
     s.ia_n = Direction(d, "ia", s.ia_n);
     s.oa_n = Direction(d, "oa", s.oa_n);
     if (std::fabs(s.ia_n.dot(s.oa_n)) > 0.5) d.Fail("oa", "must be perpendicular to ia");
-    if (auto v = d.Integer("runs")) {
+    if (auto v = d.Integer("runs", s.runs)) {
       if (*v < 1 || *v > 100) d.Fail("runs", "must be 1 to 100");
       s.runs = static_cast<int>(*v);
     }
     scenario::ReadSi(d, "run_h", u::hour, s.run_s, scenario::Rule::kPositive);
     if (s.run_s > 48 * 3600.0) d.Fail("run_h", "must be at most 48 h");
-    if (auto v = d.Number("sample_rate_hz")) {
+    if (auto v = d.Number("sample_rate_hz", s.sample_rate_hz)) {
       if (!(*v > 0 && *v <= 1000)) d.Fail("sample_rate_hz", "must be > 0 and <= 1000 Hz");
       s.sample_rate_hz = *v;
     }
@@ -67,8 +68,8 @@ DriftRunScenario ParseDriftRunScenario(std::string_view text, const std::string&
     if (s.averaging_s * 2 > s.run_s) d.Fail("averaging_s", "must be at most half of run_h");
     if (s.averaging_s * s.sample_rate_hz < 1)
       d.Fail("averaging_s", "must hold at least one sample");
-    if (auto v = d.Boolean("fit_noise")) s.fit_noise = *v;
-    if (auto v = d.Boolean("keep_record")) s.keep_record = *v;
+    if (auto v = d.Boolean("fit_noise", s.fit_noise)) s.fit_noise = *v;
+    if (auto v = d.Boolean("keep_record", s.keep_record)) s.keep_record = *v;
     d.Finish();
   }
   top.Finish();

@@ -13,6 +13,10 @@
 #include "gyrolab/earth/site.h"
 #include "gyrolab/instruments/gyro/floated_gyro_parameters.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct DriftRunScenario {
@@ -34,6 +38,7 @@ struct DriftRunScenario {
 // The navigation-grade gyro with a 0.003 °/h turn-on bias σ, IA up and OA north at the test
 // lab, three 8-hour runs at 100 Hz a day apart.
 DriftRunScenario DefaultDriftRunScenario();
+DriftRunScenario ParseDriftRunScenario(const scenario::ScenarioDocument& doc);
 DriftRunScenario ParseDriftRunScenario(std::string_view text, const std::string& source);
 
 }  // namespace gyrolab::jobs

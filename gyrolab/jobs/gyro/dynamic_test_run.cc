@@ -13,10 +13,7 @@ namespace {
 namespace u = gyrolab::units;
 
 JobOutput Common(const DynamicTestScenario& s, records::TestRecord record) {
-  JobOutput out;
-  out.name = s.name;
-  out.procedure = s.procedure;
-  out.seed = s.seed;
+  JobOutput out = StartJobOutput(s.name, s.procedure, s.seed);
   out.summary = fmt::format(
       "{}: f_n {:.4g} Hz, zeta {:.3g}, latitude {:.4f}°, seed {}, {} samples in {} segments",
       s.gyro.name, s.gyro.NaturalFrequency() / (2 * std::numbers::pi), s.gyro.DampingRatio(),
@@ -28,9 +25,9 @@ JobOutput Common(const DynamicTestScenario& s, records::TestRecord record) {
 
 }  // namespace
 
-JobOutput RunFrequencyResponseScenario(std::string_view text, const std::string& source,
+JobOutput RunFrequencyResponseScenario(const scenario::ScenarioDocument& doc,
                                        std::optional<std::uint64_t> seed) {
-  DynamicTestScenario s = ParseDynamicTestScenario(text, source, "frequency-response");
+  DynamicTestScenario s = ParseDynamicTestScenario(doc, "frequency-response");
   if (seed) s.seed = *seed;
   FrequencyResponseJobResult r = RunFrequencyResponseJob(s);
   JobOutput out = Common(s, std::move(r.record));
@@ -48,9 +45,9 @@ JobOutput RunFrequencyResponseScenario(std::string_view text, const std::string&
   return out;
 }
 
-JobOutput RunStepResponseScenario(std::string_view text, const std::string& source,
+JobOutput RunStepResponseScenario(const scenario::ScenarioDocument& doc,
                                   std::optional<std::uint64_t> seed) {
-  DynamicTestScenario s = ParseDynamicTestScenario(text, source, "step-response");
+  DynamicTestScenario s = ParseDynamicTestScenario(doc, "step-response");
   if (seed) s.seed = *seed;
   StepResponseJobResult r = RunStepResponseJob(s);
   JobOutput out = Common(s, std::move(r.record));

@@ -8,6 +8,10 @@
 
 #include "gyrolab/jobs/job_registry.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 inline constexpr std::string_view kFrequencyResponseDescription =
@@ -15,9 +19,9 @@ inline constexpr std::string_view kFrequencyResponseDescription =
 inline constexpr std::string_view kStepResponseDescription =
     "step response of a rate gyro (p. 7, eq 32): response, rise, settling times, overshoots";
 
-JobOutput RunFrequencyResponseScenario(std::string_view text, const std::string& source,
+JobOutput RunFrequencyResponseScenario(const scenario::ScenarioDocument& doc,
                                        std::optional<std::uint64_t> seed);
-JobOutput RunStepResponseScenario(std::string_view text, const std::string& source,
+JobOutput RunStepResponseScenario(const scenario::ScenarioDocument& doc,
                                   std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

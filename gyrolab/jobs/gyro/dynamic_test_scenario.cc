@@ -7,6 +7,8 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -20,17 +22,17 @@ namespace u = gyrolab::units;
 // [rate_gyro]: H, natural frequency, damping ratio, stops and input limit set J, B, K.
 void ReadRateGyro(scenario::TomlTableReader t, instruments::RateGyroParameters& g) {
   if (!t.present()) return;
-  if (auto v = t.String("name")) g.name = *v;
+  if (auto v = t.String("name", g.name)) g.name = *v;
   double h = g.AngularMomentum();
   double fn = g.NaturalFrequency() / (2 * std::numbers::pi);
   double zeta = g.DampingRatio();
   double limit = g.InputLimit();
   scenario::ReadSi(t, "angular_momentum_g_cm2_per_s", u::g_cm2_per_s, h, scenario::Rule::kPositive);
-  if (auto v = t.Number("natural_frequency_hz")) {
+  if (auto v = t.Number("natural_frequency_hz", fn)) {
     if (!(*v > 0 && *v < 2000)) t.Fail("natural_frequency_hz", "must be in (0, 2000) Hz");
     fn = *v;
   }
-  if (auto v = t.Number("damping_ratio")) {
+  if (auto v = t.Number("damping_ratio", zeta)) {
     if (!(*v > 0 && *v < 5)) t.Fail("damping_ratio", "must be in (0, 5) (fraction of critical)");
     zeta = *v;
   }
@@ -52,7 +54,7 @@ void ReadRateGyro(scenario::TomlTableReader t, instruments::RateGyroParameters& 
   }
   scenario::ReadSi(t, "pickoff_nonlinearity_angle_deg", u::deg, g.pickoff_nonlinearity_angle,
                    scenario::Rule::kPositive);
-  if (auto v = t.Number("pickoff_noise_V_per_sqrt_hz")) {
+  if (auto v = t.Number("pickoff_noise_V_per_sqrt_hz", g.pickoff_noise_density)) {
     if (!(*v >= 0)) t.Fail("pickoff_noise_V_per_sqrt_hz", "must be >= 0");
     g.pickoff_noise_density = *v;
   }
@@ -114,7 +116,7 @@ void ReadFrequencyProcedure(scenario::TomlTableReader t,
   scenario::ReadSi(t, "rate_amplitude_deg_per_s", u::deg_per_s, o.rate_amplitude,
                    scenario::Rule::kPositive);
   scenario::ReadSi(t, "settle_s", u::s, o.settle_s, scenario::Rule::kPositive);
-  if (auto v = t.Number("record_cycles")) o.record_cycles = *v;
+  if (auto v = t.Number("record_cycles", o.record_cycles)) o.record_cycles = *v;
   scenario::ReadSi(t, "min_record_s", u::s, o.min_record_s, scenario::Rule::kPositive);
   scenario::ReadSi(t, "sample_rate_hz", u::Hz, o.sample_rate_hz, scenario::Rule::kPositive);
   t.Finish();
@@ -147,21 +149,21 @@ DynamicTestScenario DefaultDynamicTestScenario(const std::string& procedure) {
   s.procedure = procedure;
   s.name = procedure + " test of a spring-restrained rate gyro";
   s.gyro = instruments::TypicalRateGyro();
-  s.table.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.table.site = scenario::LabSite();
   s.simulator.step_ns = 50'000;  // 50 µs RK4
   return s;
 }
 
 DynamicTestScenario ParseDynamicTestScenario(std::string_view text, const std::string& source,
                                              const std::string& procedure) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseDynamicTestScenario(scenario::ParseScenarioDocument(text, source), procedure);
+}
+
+DynamicTestScenario ParseDynamicTestScenario(const scenario::ScenarioDocument& doc,
+                                             const std::string& procedure) {
   DynamicTestScenario s = DefaultDynamicTestScenario(procedure);
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, procedure, s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), procedure, header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.table.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, procedure, s.name, s.seed, s.table.site);
   ReadRateGyro(top.Table("rate_gyro"), s.gyro);
   ReadTable(top.Table("table"), s.table);
   if (procedure == "frequency-response") {

@@ -14,6 +14,10 @@
 #include "gyrolab/scenario/toml_reader.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct DynamicTestScenario {
@@ -37,6 +41,8 @@ void ReadRateGyro(scenario::TomlTableReader t, instruments::RateGyroParameters& 
 
 // `procedure` is the dispatching [scenario] procedure. Throws ConfigError "file:line:column:
 // key: what is wrong".
+DynamicTestScenario ParseDynamicTestScenario(const scenario::ScenarioDocument& doc,
+                                             const std::string& procedure);
 DynamicTestScenario ParseDynamicTestScenario(std::string_view text, const std::string& source,
                                              const std::string& procedure);
 

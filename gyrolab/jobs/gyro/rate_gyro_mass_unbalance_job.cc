@@ -49,15 +49,12 @@ RateGyroMassUnbalanceJobResult RunRateGyroMassUnbalanceJob(const RateGyroMassUnb
   return r;
 }
 
-JobOutput RunRateGyroMassUnbalanceScenario(std::string_view text, const std::string& source,
+JobOutput RunRateGyroMassUnbalanceScenario(const scenario::ScenarioDocument& doc,
                                            std::optional<std::uint64_t> seed) {
-  RateGyroMassUnbalanceScenario s = ParseRateGyroMassUnbalanceScenario(text, source);
+  RateGyroMassUnbalanceScenario s = ParseRateGyroMassUnbalanceScenario(doc);
   if (seed) s.seed = *seed;
   RateGyroMassUnbalanceJobResult r = RunRateGyroMassUnbalanceJob(s);
-  JobOutput out;
-  out.name = s.name;
-  out.procedure = "rate-gyro-mass-unbalance";
-  out.seed = s.seed;
+  JobOutput out = StartJobOutput(s.name, "rate-gyro-mass-unbalance", s.seed);
   out.figures = std::move(r.figures);
   if (s.gyro.friction_torque > 0) {
     out.notes.push_back(fmt::format(

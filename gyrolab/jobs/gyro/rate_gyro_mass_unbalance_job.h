@@ -14,6 +14,10 @@
 #include "gyrolab/records/test_record.h"
 #include "gyrolab/reduction/gyro/rate_gyro_mass_unbalance.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 inline constexpr std::string_view kRateGyroMassUnbalanceDescription =
@@ -28,7 +32,7 @@ struct RateGyroMassUnbalanceJobResult {
 RateGyroMassUnbalanceJobResult RunRateGyroMassUnbalanceJob(
     const RateGyroMassUnbalanceScenario& scenario);
 
-JobOutput RunRateGyroMassUnbalanceScenario(std::string_view text, const std::string& source,
+JobOutput RunRateGyroMassUnbalanceScenario(const scenario::ScenarioDocument& doc,
                                            std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

@@ -3,6 +3,8 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/jobs/gyro/dynamic_test_scenario.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -13,7 +15,7 @@ namespace u = gyrolab::units;
 
 void ReadProcedure(scenario::TomlTableReader t, procedures::RateGyroRotationOptions& o) {
   if (!t.present()) return;
-  if (auto v = t.Integer("positions")) {
+  if (auto v = t.Integer("positions", o.positions)) {
     if (*v < 3 || *v > 360) t.Fail("positions", "must be from 3 to 360 (equal steps over 360°)");
     o.positions = static_cast<int>(*v);
   }
@@ -40,7 +42,7 @@ void ReadReduction(scenario::TomlTableReader t, double& sensitivity) {
 RateGyroMassUnbalanceScenario DefaultRateGyroMassUnbalanceScenario() {
   RateGyroMassUnbalanceScenario s;
   s.gyro = instruments::TypicalRateGyro();
-  s.stand.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.stand.site = scenario::LabSite();
   s.simulator.step_ns = 100'000;
   s.procedure.positions = 4;  // IA N, Up, S, Down: a record CSV can hold it
   return s;
@@ -48,14 +50,14 @@ RateGyroMassUnbalanceScenario DefaultRateGyroMassUnbalanceScenario() {
 
 RateGyroMassUnbalanceScenario ParseRateGyroMassUnbalanceScenario(std::string_view text,
                                                                  const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseRateGyroMassUnbalanceScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+RateGyroMassUnbalanceScenario ParseRateGyroMassUnbalanceScenario(
+    const scenario::ScenarioDocument& doc) {
   RateGyroMassUnbalanceScenario s = DefaultRateGyroMassUnbalanceScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, "rate-gyro-mass-unbalance", s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), "rate-gyro-mass-unbalance", header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.stand.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, "rate-gyro-mass-unbalance", s.name, s.seed, s.stand.site);
   ReadRateGyro(top.Table("rate_gyro"), s.gyro);
   ReadProcedure(top.Table("procedure"), s.procedure);
   ReadReduction(top.Table("reduction"), s.sensitivity);

@@ -13,6 +13,10 @@
 #include "gyrolab/procedures/catalog/rate_gyro_rotation.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct RateGyroMassUnbalanceScenario {
@@ -33,6 +37,8 @@ struct RateGyroMassUnbalanceScenario {
 RateGyroMassUnbalanceScenario DefaultRateGyroMassUnbalanceScenario();
 
 // Throws ConfigError "file:line:column: key: what is wrong".
+RateGyroMassUnbalanceScenario ParseRateGyroMassUnbalanceScenario(
+    const scenario::ScenarioDocument& doc);
 RateGyroMassUnbalanceScenario ParseRateGyroMassUnbalanceScenario(std::string_view text,
                                                                  const std::string& source);
 

@@ -70,15 +70,12 @@ RateSwitchJobResult RunRateSwitchJob(const RateSwitchScenario& s) {
   return r;
 }
 
-JobOutput RunRateSwitchScenario(std::string_view text, const std::string& source,
+JobOutput RunRateSwitchScenario(const scenario::ScenarioDocument& doc,
                                 std::optional<std::uint64_t> seed) {
-  RateSwitchScenario s = ParseRateSwitchScenario(text, source);
+  RateSwitchScenario s = ParseRateSwitchScenario(doc);
   if (seed) s.seed = *seed;
   RateSwitchJobResult r = RunRateSwitchJob(s);
-  JobOutput out;
-  out.name = s.name;
-  out.procedure = "rate-switch";
-  out.seed = s.seed;
+  JobOutput out = StartJobOutput(s.name, "rate-switch", s.seed);
   out.figures = std::move(r.figures);
   out.notes = r.reduction.quality_flags;
   const auto& g = s.rate_switch.gimbal;

@@ -14,6 +14,10 @@
 #include "gyrolab/records/test_record.h"
 #include "gyrolab/reduction/gyro/rate_switch.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 inline constexpr std::string_view kRateSwitchDescription =
@@ -35,7 +39,7 @@ RateSwitchJobResult RunRateSwitchJob(const RateSwitchScenario& scenario);
 void AttachRateSwitchTruth(const instruments::RateSwitchParameters& rate_switch,
                            const procedures::RateSwitchTestOptions& procedure, Figures& figures);
 
-JobOutput RunRateSwitchScenario(std::string_view text, const std::string& source,
+JobOutput RunRateSwitchScenario(const scenario::ScenarioDocument& doc,
                                 std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

@@ -7,6 +7,8 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -21,17 +23,17 @@ constexpr auto kDegPerMinPerS = u::deg_per_min / u::s;
 void ReadRateSwitch(scenario::TomlTableReader t, instruments::RateSwitchParameters& s) {
   if (!t.present()) return;
   instruments::RateGyroParameters& g = s.gimbal;
-  if (auto v = t.String("name")) g.name = *v;
+  if (auto v = t.String("name", g.name)) g.name = *v;
   double h = g.AngularMomentum();
   double fn = g.NaturalFrequency() / (2 * std::numbers::pi);
   double zeta = g.DampingRatio();
   double close_angle = s.CloseAngle();
   scenario::ReadSi(t, "angular_momentum_g_cm2_per_s", u::g_cm2_per_s, h, scenario::Rule::kPositive);
-  if (auto v = t.Number("natural_frequency_hz")) {
+  if (auto v = t.Number("natural_frequency_hz", fn)) {
     if (!(*v > 0 && *v < 2000)) t.Fail("natural_frequency_hz", "must be in (0, 2000) Hz");
     fn = *v;
   }
-  if (auto v = t.Number("damping_ratio")) {
+  if (auto v = t.Number("damping_ratio", zeta)) {
     if (!(*v > 0 && *v < 5)) t.Fail("damping_ratio", "must be in (0, 5) (fraction of critical)");
     zeta = *v;
   }
@@ -120,7 +122,7 @@ void CheckReachable(const RateSwitchScenario& s, scenario::TomlTableReader p) {
 RateSwitchScenario DefaultRateSwitchScenario() {
   RateSwitchScenario s;
   s.rate_switch = instruments::TypicalRateSwitch();
-  s.table.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.table.site = scenario::LabSite();
   s.table.mount_ia = Eigen::Vector3d(0, 1, 0);   // IA E: no earth rate on IA
   s.table.mount_oa = Eigen::Vector3d(0, 0, -1);  // OA Up: no mass-unbalance torque (p. 6)
   s.simulator.step_ns = 50'000;
@@ -128,14 +130,13 @@ RateSwitchScenario DefaultRateSwitchScenario() {
 }
 
 RateSwitchScenario ParseRateSwitchScenario(std::string_view text, const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseRateSwitchScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+RateSwitchScenario ParseRateSwitchScenario(const scenario::ScenarioDocument& doc) {
   RateSwitchScenario s = DefaultRateSwitchScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, "rate-switch", s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), "rate-switch", header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.table.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, "rate-switch", s.name, s.seed, s.table.site);
   ReadRateSwitch(top.Table("rate_switch"), s.rate_switch);
   ReadProcedure(top.Table("procedure"), s.procedure);
   CheckReachable(s, top.Table("procedure"));

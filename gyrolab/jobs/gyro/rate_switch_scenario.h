@@ -13,6 +13,10 @@
 #include "gyrolab/procedures/catalog/rate_switch.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct RateSwitchScenario {
@@ -30,6 +34,7 @@ RateSwitchScenario DefaultRateSwitchScenario();
 
 // Throws ConfigError "file:line:column: key: what is wrong" (also for a prescribed rate that
 // does not close the switch or a ramp that never reaches the close rate).
+RateSwitchScenario ParseRateSwitchScenario(const scenario::ScenarioDocument& doc);
 RateSwitchScenario ParseRateSwitchScenario(std::string_view text, const std::string& source);
 
 }  // namespace gyrolab::jobs

@@ -9,6 +9,7 @@
 #include "gyrolab/core/units.h"
 #include "gyrolab/instruments/gyro/captured_gyro.h"
 #include "gyrolab/instruments/gyro/error_mechanisms.h"
+#include "gyrolab/jobs/truth.h"
 #include "gyrolab/lab/rig.h"
 #include "gyrolab/procedures/run.h"
 
@@ -97,18 +98,9 @@ void AttachTruth(const RateTableScenario& s, const records::TestRecord& record, 
   ideal_options.threshold_fraction -= 1e-6;
   const Figures truth = reduction::ReduceRateTableTest(ideal, ideal_options).ToFigures();
   const double dph = u::deg_per_h.si();
-  for (Figure& f : figures) {
-    if (f.name == "input_limit_CCW") {
-      f.truth = CaptureRange(s, +1) / dph;
-      continue;
-    }
-    if (f.name == "input_limit_CW") {
-      f.truth = CaptureRange(s, -1) / dph;
-      continue;
-    }
-    for (const Figure& t : truth)
-      if (t.name == f.name) f.truth = t.value;
-  }
+  CopyTruthsByName(figures, truth, {"input_limit_CCW", "input_limit_CW"});
+  SetTruth(figures, "input_limit_CCW", CaptureRange(s, +1) / dph);
+  SetTruth(figures, "input_limit_CW", CaptureRange(s, -1) / dph);
 }
 
 bool AlongDirectionCode(const Eigen::Vector3d& v) {
@@ -152,15 +144,12 @@ RateTableJobResult RunRateTableJob(const RateTableScenario& scenario) {
   return result;
 }
 
-JobOutput RunRateTableScenario(std::string_view text, const std::string& source,
+JobOutput RunRateTableScenario(const scenario::ScenarioDocument& doc,
                                std::optional<std::uint64_t> seed) {
-  RateTableScenario scenario = ParseRateTableScenario(text, source);
+  RateTableScenario scenario = ParseRateTableScenario(doc);
   if (seed) scenario.seed = *seed;
   RateTableJobResult result = RunRateTableJob(scenario);
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = result.record.procedure;
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, result.record.procedure, scenario.seed);
   out.figures = std::move(result.figures);
   out.notes = result.reduction.quality_flags;
   if (scenario.gyro.mechanisms.StictionActive() &&

@@ -18,6 +18,10 @@
 #include "gyrolab/records/test_record.h"
 #include "gyrolab/reduction/gyro/rate_table.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct RateTableJobResult {
@@ -32,7 +36,7 @@ RateTableJobResult RunRateTableJob(const RateTableScenario& scenario);
 // `gyrolab run FILE` for [scenario] procedure = "rate-table" (a row of the kJobs table). The
 // record is kept for --out only when the table axis lies along N/E/S/W/Up/Down (the record
 // CSV holds axes by direction code); a polar table gives a note instead.
-JobOutput RunRateTableScenario(std::string_view text, const std::string& source,
+JobOutput RunRateTableScenario(const scenario::ScenarioDocument& doc,
                                std::optional<std::uint64_t> seed);
 
 // The ladder residual table, threshold/resolution steps and limits as JSON.

@@ -10,6 +10,8 @@
 #include "gyrolab/core/rotation.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/earth/earth_rate.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -19,17 +21,18 @@ namespace {
 namespace u = gyrolab::units;
 
 std::string At(const std::string& source, const toml::node& node) {
-  return source + ":" + std::to_string(node.source().begin.line) + ":" +
-         std::to_string(node.source().begin.column) + ": ";
+  return scenario::Location(&node, source);
 }
 
 // Reads and removes the array `key` of numbers from `table` (the strict reader never sees it).
-std::optional<std::vector<double>> TakeArray(toml::table* table, const std::string& path,
-                                             const std::string& key, const std::string& source) {
+// `located` is the same table in the parsed document (a copy keeps no source lines).
+std::optional<std::vector<double>> TakeArray(toml::table* table, const toml::table* located,
+                                             const std::string& path, const std::string& key,
+                                             const std::string& source) {
   if (!table) return std::nullopt;
   toml::node* node = table->get(key);
   if (!node) return std::nullopt;
-  const std::string where = At(source, *node) + path + "." + key + ": ";
+  const std::string where = At(source, *located->get(key)) + path + "." + key + ": ";
   const toml::array* array = node->as_array();
   if (!array) throw ConfigError(where + "must be an array of numbers, e.g. [25, 50, 100]");
   std::vector<double> values;
@@ -61,7 +64,7 @@ RateTableScenario DefaultRateTableScenario() {
   RateTableScenario s;
   s.gyro = instruments::NavigationGradeFloatedGyro();
   s.gyro.torquer_cubic_nonlinearity = 0.01;  // 1/A²: ≈ 0.1 % at 333 mA
-  s.table.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.table.site = scenario::LabSite();
   s.table.rate_scale_error = 100e-6;
   s.table.rate_offset = (0.01 * u::deg_per_h).si();
   s.table.rate_ripple = 100e-6;
@@ -110,17 +113,26 @@ void CheckCaptureRange(const RateTableScenario& s) {
 }
 
 RateTableScenario ParseRateTableScenario(std::string_view text, const std::string& source) {
-  toml::table root = scenario::ParseToml(text, source);
+  return ParseRateTableScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+RateTableScenario ParseRateTableScenario(const scenario::ScenarioDocument& doc) {
+  // A copy: the arrays of [procedure] are taken out of it before the strict reader runs.
+  toml::table root = doc.root;
+  const std::string& source = doc.source;
   RateTableScenario s = DefaultRateTableScenario();
   // Arrays of the [procedure] table, read before the strict reader sees the table.
   toml::table* procedure_table = root["procedure"].as_table();
+  const toml::table* located_procedure = doc.root["procedure"].as_table();
   const double dph = u::deg_per_h.si();
   auto take = [&](const char* key, std::vector<double>& into) {
-    if (auto v = TakeArray(procedure_table, "procedure", key, source)) into = ToSi(*v, dph);
+    if (auto v = TakeArray(procedure_table, located_procedure, "procedure", key, source)) {
+      into = ToSi(*v, dph);
+    }
   };
   std::string ladder_where = source + ": procedure.ladder_deg_per_h: ";
-  if (procedure_table) {
-    if (const toml::node* n = procedure_table->get("ladder_deg_per_h"))
+  if (located_procedure) {
+    if (const toml::node* n = located_procedure->get("ladder_deg_per_h"))
       ladder_where = At(source, *n) + "procedure.ladder_deg_per_h: ";
   }
   take("ladder_deg_per_h", s.procedure.ladder_rates);
@@ -129,11 +141,7 @@ RateTableScenario ParseRateTableScenario(std::string_view text, const std::strin
   take("input_limit_deg_per_h", s.procedure.input_limit_rates);
 
   scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, "rate-table", s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), "rate-table", header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.table.site);
+  scenario::ReadSharedSections(top, "rate-table", s.name, s.seed, s.table.site);
 
   scenario::TomlTableReader table = top.Table("table");
   if (table.present()) {
@@ -162,7 +170,7 @@ RateTableScenario ParseRateTableScenario(std::string_view text, const std::strin
     scenario::ReadSi(table, "rate_scale_error_ppm", u::ppm, s.table.rate_scale_error);
     scenario::ReadSi(table, "rate_offset_deg_per_h", u::deg_per_h, s.table.rate_offset);
     scenario::ReadSi(table, "rate_ripple_ppm", u::ppm, s.table.rate_ripple);
-    if (auto v = table.Number("encoder_counts_per_rev")) {
+    if (auto v = table.Number("encoder_counts_per_rev", s.table.encoder_counts_per_rev)) {
       if (!(*v >= 0)) table.Fail("encoder_counts_per_rev", "must be >= 0 (0: ideal)");
       s.table.encoder_counts_per_rev = *v;
     }
@@ -179,10 +187,12 @@ RateTableScenario ParseRateTableScenario(std::string_view text, const std::strin
   if (procedure.present()) {
     scenario::ReadSi(procedure, "resolution_baseline_deg_per_h", u::deg_per_h,
                      s.procedure.resolution_baseline);
-    if (auto v = procedure.Number("settle_s")) s.procedure.settle_s = *v;
-    if (auto v = procedure.Number("limit_recovery_s")) s.procedure.limit_recovery_s = *v;
-    if (auto v = procedure.Number("record_s")) s.procedure.record_s = *v;
-    if (auto v = procedure.Number("sample_rate_hz")) s.procedure.sample_rate_hz = *v;
+    if (auto v = procedure.Number("settle_s", s.procedure.settle_s)) s.procedure.settle_s = *v;
+    if (auto v = procedure.Number("limit_recovery_s", s.procedure.limit_recovery_s))
+      s.procedure.limit_recovery_s = *v;
+    if (auto v = procedure.Number("record_s", s.procedure.record_s)) s.procedure.record_s = *v;
+    if (auto v = procedure.Number("sample_rate_hz", s.procedure.sample_rate_hz))
+      s.procedure.sample_rate_hz = *v;
     procedure.Finish();
   }
   try {
@@ -194,7 +204,8 @@ RateTableScenario ParseRateTableScenario(std::string_view text, const std::strin
 
   scenario::TomlTableReader reduction = top.Table("reduction");
   if (reduction.present()) {
-    if (auto v = reduction.Number("threshold_fraction")) s.reduction.threshold_fraction = *v;
+    if (auto v = reduction.Number("threshold_fraction", s.reduction.threshold_fraction))
+      s.reduction.threshold_fraction = *v;
     if (auto v = reduction.Number("limit_tolerance_percent"))
       s.reduction.limit_tolerance = *v / 100.0;
     if (auto v = reduction.Number("capture_tolerance_percent"))

@@ -13,6 +13,10 @@
 #include "gyrolab/reduction/gyro/rate_table.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct RateTableScenario {
@@ -37,6 +41,7 @@ double CaptureRange(const RateTableScenario& scenario, int sign);
 
 // Throws ConfigError "file:line:column: key: what is wrong" for unknown keys, wrong types,
 // values out of range, and ladder/threshold/resolution rates outside the capture range.
+RateTableScenario ParseRateTableScenario(const scenario::ScenarioDocument& doc);
 RateTableScenario ParseRateTableScenario(std::string_view text, const std::string& source);
 
 // Throws ParameterError when a ladder, threshold or resolution rate lies outside the gyro's

@@ -67,15 +67,12 @@ ServoTestJobResult RunServoTestJob(const ServoTestScenario& scenario) {
 
 namespace gyrolab::jobs {
 
-JobOutput RunServoTestScenario(std::string_view text, const std::string& source,
+JobOutput RunServoTestScenario(const scenario::ScenarioDocument& doc,
                                std::optional<std::uint64_t> seed) {
-  ServoTestScenario scenario = ParseServoTestScenario(text, source);
+  ServoTestScenario scenario = ParseServoTestScenario(doc);
   if (seed) scenario.seed = *seed;
   ServoTestJobResult result = RunServoTestJob(scenario);
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = result.record.procedure;
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, result.record.procedure, scenario.seed);
   out.figures = std::move(result.figures);
   out.notes = result.reduction.quality_flags;
   out.summary = fmt::format(
@@ -89,15 +86,12 @@ JobOutput RunServoTestScenario(std::string_view text, const std::string& source,
   return out;
 }
 
-JobOutput RunTorquerLinearityScenario(std::string_view text, const std::string& source,
+JobOutput RunTorquerLinearityScenario(const scenario::ScenarioDocument& doc,
                                       std::optional<std::uint64_t> seed) {
-  TorquerLinearityScenario scenario = ParseTorquerLinearityScenario(text, source);
+  TorquerLinearityScenario scenario = ParseTorquerLinearityScenario(doc);
   if (seed) scenario.seed = *seed;
   TorquerLinearityJobResult result = RunTorquerLinearityJob(scenario);
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = result.record.procedure;
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, result.record.procedure, scenario.seed);
   out.figures = std::move(result.figures);
   out.notes = result.reduction.quality_flags;
   out.summary =

@@ -9,6 +9,10 @@
 #include "gyrolab/records/test_record.h"
 #include "gyrolab/reduction/gyro/servo.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct ServoTestJobResult {
@@ -36,9 +40,9 @@ void AttachServoTestTruth(const instruments::FloatedGyroParameters& gyro, const 
 namespace gyrolab::jobs {
 
 // `gyrolab run` entries (scenario_jobs.cc): parse, apply the seed override, run, summarise.
-JobOutput RunServoTestScenario(std::string_view text, const std::string& source,
+JobOutput RunServoTestScenario(const scenario::ScenarioDocument& doc,
                                std::optional<std::uint64_t> seed);
-JobOutput RunTorquerLinearityScenario(std::string_view text, const std::string& source,
+JobOutput RunTorquerLinearityScenario(const scenario::ScenarioDocument& doc,
                                       std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

@@ -2,6 +2,8 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -12,7 +14,7 @@ namespace u = gyrolab::units;
 ServoTestScenario DefaultServoTestScenario() {
   ServoTestScenario s;
   s.gyro = instruments::NavigationGradeFloatedGyro();
-  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.site = scenario::LabSite();
   s.table_errors.site = s.site;
   s.table_errors.rate_gain = 1.0;  // replaced by the tuning
   s.reduction.precise_angle_rad = (0.01 * u::deg).si();
@@ -35,14 +37,13 @@ void Check(scenario::TomlTableReader& t, const std::string& section, const T& op
 }  // namespace
 
 ServoTestScenario ParseServoTestScenario(std::string_view text, const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseServoTestScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+ServoTestScenario ParseServoTestScenario(const scenario::ScenarioDocument& doc) {
   ServoTestScenario s = DefaultServoTestScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, std::string(kServoTestProcedure), s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), std::string(kServoTestProcedure), header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, std::string(kServoTestProcedure), s.name, s.seed, s.site);
   s.table_errors.site = s.site;
   scenario::ReadGyro(top.Table("gyro"), s.gyro);
 
@@ -68,13 +69,13 @@ ServoTestScenario ParseServoTestScenario(std::string_view text, const std::strin
 
   scenario::TomlTableReader procedure = top.Table("procedure");
   if (procedure.present()) {
-    if (auto v = procedure.Integer("series")) {
+    if (auto v = procedure.Integer("series", s.procedure.series)) {
       if (*v < 1 || *v > 9) procedure.Fail("series", "must be 1-9");
       s.procedure.series = static_cast<int>(*v);
     }
     scenario::ReadSi(procedure, "precise_angle_deg", u::deg, s.reduction.precise_angle_rad,
                      scenario::Rule::kPositive);
-    if (auto v = procedure.Integer("timings")) {
+    if (auto v = procedure.Integer("timings", s.reduction.timings)) {
       if (*v < 1 || *v > 100) procedure.Fail("timings", "must be 1-100");
       s.reduction.timings = static_cast<int>(*v);
     }

@@ -13,6 +13,10 @@
 #include "gyrolab/reduction/gyro/servo.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 inline constexpr std::string_view kServoTestProcedure = "six-position-servo";
@@ -34,6 +38,7 @@ struct ServoTestScenario {
 // handbook's 1° takes hours per position to simulate), 5 timings, turn-on bias σ 0.002 °/h.
 ServoTestScenario DefaultServoTestScenario();
 
+ServoTestScenario ParseServoTestScenario(const scenario::ScenarioDocument& doc);
 ServoTestScenario ParseServoTestScenario(std::string_view text, const std::string& source);
 
 }  // namespace gyrolab::jobs

@@ -2,6 +2,8 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -12,21 +14,20 @@ namespace u = gyrolab::units;
 SixPositionScenario DefaultSixPositionScenario() {
   SixPositionScenario s;
   s.gyro = instruments::NavigationGradeFloatedGyro();
-  s.stand.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);  // the test lab (Wayne, NJ)
-  s.simulator.step_ns = 100'000;                                // 100 µs RK4
+  s.stand.site = scenario::LabSite();  // the test lab (Wayne, NJ)
+  s.simulator.step_ns = 100'000;       // 100 µs RK4
   return s;
 }
 
 SixPositionScenario ParseSixPositionScenario(std::string_view text, const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
-  SixPositionScenario s = DefaultSixPositionScenario();
-  scenario::TomlTableReader top(&root, "", source);
+  return ParseSixPositionScenario(scenario::ParseScenarioDocument(text, source));
+}
 
-  scenario::ScenarioHeader header{s.name, "six-position-rate", s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), "six-position-rate", header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.stand.site);
+SixPositionScenario ParseSixPositionScenario(const scenario::ScenarioDocument& doc) {
+  SixPositionScenario s = DefaultSixPositionScenario();
+  scenario::TomlTableReader top = doc.Reader();
+
+  scenario::ReadSharedSections(top, "six-position-rate", s.name, s.seed, s.stand.site);
 
   scenario::TomlTableReader stand = top.Table("stand");
   if (stand.present()) {
@@ -41,9 +42,10 @@ SixPositionScenario ParseSixPositionScenario(std::string_view text, const std::s
 
   scenario::TomlTableReader procedure = top.Table("procedure");
   if (procedure.present()) {
-    if (auto v = procedure.Number("settle_s")) s.procedure.settle_s = *v;
-    if (auto v = procedure.Number("record_s")) s.procedure.record_s = *v;
-    if (auto v = procedure.Number("sample_rate_hz")) s.procedure.sample_rate_hz = *v;
+    if (auto v = procedure.Number("settle_s", s.procedure.settle_s)) s.procedure.settle_s = *v;
+    if (auto v = procedure.Number("record_s", s.procedure.record_s)) s.procedure.record_s = *v;
+    if (auto v = procedure.Number("sample_rate_hz", s.procedure.sample_rate_hz))
+      s.procedure.sample_rate_hz = *v;
     procedure.Finish();
     try {
       s.procedure.Validate();
@@ -56,7 +58,8 @@ SixPositionScenario ParseSixPositionScenario(std::string_view text, const std::s
 
   scenario::TomlTableReader reduction = top.Table("reduction");
   if (reduction.present()) {
-    if (auto v = reduction.Integer("batches")) s.reduction.batches = static_cast<int>(*v);
+    if (auto v = reduction.Integer("batches", s.reduction.batches))
+      s.reduction.batches = static_cast<int>(*v);
     reduction.Finish();
     try {
       s.reduction.Validate();

@@ -14,6 +14,10 @@
 #include "gyrolab/reduction/gyro/six_position_rate.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct SixPositionScenario {
@@ -33,6 +37,7 @@ SixPositionScenario DefaultSixPositionScenario();
 
 // Throws ConfigError "file:line:column: key: what is wrong" for unknown keys, wrong types,
 // values out of range.
+SixPositionScenario ParseSixPositionScenario(const scenario::ScenarioDocument& doc);
 SixPositionScenario ParseSixPositionScenario(std::string_view text, const std::string& source);
 SixPositionScenario LoadSixPositionScenario(const std::string& path);
 

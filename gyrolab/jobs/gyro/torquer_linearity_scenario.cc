@@ -6,6 +6,8 @@
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
 #include "gyrolab/records/servo_positions.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -17,7 +19,7 @@ TorquerLinearityScenario DefaultTorquerLinearityScenario() {
   TorquerLinearityScenario s;
   s.gyro = instruments::NavigationGradeFloatedGyro();
   s.gyro.torquer_cubic_nonlinearity = 0.02;
-  s.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.site = scenario::LabSite();
   s.table_errors.site = s.site;
   s.table_errors.rate_gain = 1.0;  // replaced by the tuning
   s.procedure = procedures::DefaultTorquerLinearityOptions();
@@ -30,15 +32,14 @@ TorquerLinearityScenario DefaultTorquerLinearityScenario() {
 
 TorquerLinearityScenario ParseTorquerLinearityScenario(std::string_view text,
                                                        const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseTorquerLinearityScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+TorquerLinearityScenario ParseTorquerLinearityScenario(const scenario::ScenarioDocument& doc) {
   TorquerLinearityScenario s = DefaultTorquerLinearityScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, std::string(kTorquerLinearityProcedure), s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), std::string(kTorquerLinearityProcedure),
-                               header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.site);
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, std::string(kTorquerLinearityProcedure), s.name, s.seed,
+                               s.site);
   s.table_errors.site = s.site;
   scenario::ReadGyro(top.Table("gyro"), s.gyro);
   scenario::TomlTableReader table = top.Table("servo_table");
@@ -50,7 +51,7 @@ TorquerLinearityScenario ParseTorquerLinearityScenario(std::string_view text,
   }
   scenario::TomlTableReader procedure = top.Table("procedure");
   if (procedure.present()) {
-    if (auto v = procedure.Integer("position")) {
+    if (auto v = procedure.Integer("position", s.position)) {
       if (*v < 1 || *v > 6) procedure.Fail("position", "must be a servo position 1-6");
       s.position = static_cast<int>(*v);
     }
@@ -60,11 +61,11 @@ TorquerLinearityScenario ParseTorquerLinearityScenario(std::string_view text,
     double ratio = 2.0;
     auto count = static_cast<std::int64_t>(s.procedure.steps_A.size());
     scenario::ReadSi(procedure, "first_step_mA", u::mA, first, scenario::Rule::kPositive);
-    if (auto v = procedure.Number("step_ratio")) {
+    if (auto v = procedure.Number("step_ratio", ratio)) {
       if (!(*v > 1)) procedure.Fail("step_ratio", "must be > 1");
       ratio = *v;
     }
-    if (auto v = procedure.Integer("step_count")) {
+    if (auto v = procedure.Integer("step_count", count)) {
       if (*v < 2 || *v > 20) procedure.Fail("step_count", "must be 2-20");
       count = *v;
     }

@@ -13,6 +13,10 @@
 #include "gyrolab/reduction/gyro/torquer_linearity.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 inline constexpr std::string_view kTorquerLinearityProcedure = "torquer-linearity";
@@ -34,6 +38,7 @@ struct TorquerLinearityScenario {
 // 5, 10, 20, 40, 80 mA about the null current, 20 s settle and 30 s record per level.
 TorquerLinearityScenario DefaultTorquerLinearityScenario();
 
+TorquerLinearityScenario ParseTorquerLinearityScenario(const scenario::ScenarioDocument& doc);
 TorquerLinearityScenario ParseTorquerLinearityScenario(std::string_view text,
                                                        const std::string& source);
 

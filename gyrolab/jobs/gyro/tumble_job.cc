@@ -105,15 +105,12 @@ std::vector<TumbleRun> RunTumbleJob(const TumbleScenario& scenario) {
   return runs;
 }
 
-JobOutput RunTumbleScenarioText(std::string_view text, const std::string& source,
+JobOutput RunTumbleScenarioText(const scenario::ScenarioDocument& doc,
                                 std::optional<std::uint64_t> seed) {
-  TumbleScenario scenario = ParseTumbleScenario(text, source);
+  TumbleScenario scenario = ParseTumbleScenario(doc);
   if (seed) scenario.seed = *seed;
   std::vector<TumbleRun> runs = RunTumbleJob(scenario);
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = "tumble";
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, "tumble", scenario.seed);
   const bool prefix = runs.size() > 1;
   std::size_t samples = 0;
   for (TumbleRun& run : runs) {

@@ -14,6 +14,10 @@
 #include "gyrolab/records/test_record.h"
 #include "gyrolab/reduction/gyro/tumble.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct TumbleRun {
@@ -39,7 +43,7 @@ void AttachTumbleTruth(const instruments::FloatedGyroParameters& gyro, const ear
                        Figures& figures);
 
 // `gyrolab run` job for [scenario] procedure = "tumble".
-JobOutput RunTumbleScenarioText(std::string_view text, const std::string& source,
+JobOutput RunTumbleScenarioText(const scenario::ScenarioDocument& doc,
                                 std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

@@ -2,6 +2,8 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/scenario/document.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -12,21 +14,20 @@ namespace u = gyrolab::units;
 TumbleScenario DefaultTumbleScenario() {
   TumbleScenario s;
   s.gyro = instruments::NavigationGradeFloatedGyro();
-  s.table.site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  s.table.site = scenario::LabSite();
   s.simulator.step_ns = 200'000;
   return s;
 }
 
 TumbleScenario ParseTumbleScenario(std::string_view text, const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
-  TumbleScenario s = DefaultTumbleScenario();
-  scenario::TomlTableReader top(&root, "", source);
+  return ParseTumbleScenario(scenario::ParseScenarioDocument(text, source));
+}
 
-  scenario::ScenarioHeader header{s.name, "tumble", s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), "tumble", header);
-  s.name = header.name;
-  s.seed = header.seed;
-  scenario::ReadSite(top.Table("site"), s.table.site);
+TumbleScenario ParseTumbleScenario(const scenario::ScenarioDocument& doc) {
+  TumbleScenario s = DefaultTumbleScenario();
+  scenario::TomlTableReader top = doc.Reader();
+
+  scenario::ReadSharedSections(top, "tumble", s.name, s.seed, s.table.site);
   scenario::ReadGyro(top.Table("gyro"), s.gyro);
 
   scenario::TomlTableReader table = top.Table("table");
@@ -77,18 +78,21 @@ TumbleScenario ParseTumbleScenario(std::string_view text, const std::string& sou
     }
     scenario::ReadSi(procedure, "table_rate_deg_per_s", u::deg_per_s, s.procedure.table_rate,
                      scenario::Rule::kPositive);
-    if (auto v = procedure.Integer("revolutions")) {
+    if (auto v = procedure.Integer("revolutions", s.procedure.revolutions)) {
       if (*v < 1 || *v > 1000) procedure.Fail("revolutions", "must be 1-1000 per direction");
       s.procedure.revolutions = static_cast<int>(*v);
     }
-    if (auto v = procedure.Boolean("both_directions")) s.procedure.both_directions = *v;
-    if (auto v = procedure.Integer("steps_per_revolution")) {
+    if (auto v = procedure.Boolean("both_directions", s.procedure.both_directions))
+      s.procedure.both_directions = *v;
+    if (auto v = procedure.Integer("steps_per_revolution", s.procedure.steps_per_revolution)) {
       if (*v < 5 || *v > 3600) procedure.Fail("steps_per_revolution", "must be 5-3600");
       s.procedure.steps_per_revolution = static_cast<int>(*v);
     }
-    if (auto v = procedure.Number("settle_s")) s.procedure.settle_s = *v;
-    if (auto v = procedure.Number("step_record_s")) s.procedure.step_record_s = *v;
-    if (auto v = procedure.Number("sample_rate_hz")) s.procedure.sample_rate_hz = *v;
+    if (auto v = procedure.Number("settle_s", s.procedure.settle_s)) s.procedure.settle_s = *v;
+    if (auto v = procedure.Number("step_record_s", s.procedure.step_record_s))
+      s.procedure.step_record_s = *v;
+    if (auto v = procedure.Number("sample_rate_hz", s.procedure.sample_rate_hz))
+      s.procedure.sample_rate_hz = *v;
     procedure.Finish();
     try {
       s.procedure.Validate();
@@ -103,15 +107,16 @@ TumbleScenario ParseTumbleScenario(std::string_view text, const std::string& sou
   if (reduction.present()) {
     scenario::ReadSi(reduction, "nominal_scale_factor_deg_per_h_per_mA", u::deg_per_h / u::mA,
                      s.reduction.scale_factor, scenario::Rule::kPositive);
-    if (auto v = reduction.Integer("harmonics")) {
+    if (auto v = reduction.Integer("harmonics", s.reduction.harmonics)) {
       if (*v < 2 || *v > 12) reduction.Fail("harmonics", "must be 2-12");
       s.reduction.harmonics = static_cast<int>(*v);
     }
-    if (auto v = reduction.Integer("batches")) {
+    if (auto v = reduction.Integer("batches", s.reduction.batches)) {
       if (*v < 2 || *v > 1000) reduction.Fail("batches", "must be 2-1000");
       s.reduction.batches = static_cast<int>(*v);
     }
-    if (auto v = reduction.Boolean("integrating_readout")) s.reduction.integrating_readout = *v;
+    if (auto v = reduction.Boolean("integrating_readout", s.reduction.integrating_readout))
+      s.reduction.integrating_readout = *v;
     reduction.Finish();
   }
   top.Finish();

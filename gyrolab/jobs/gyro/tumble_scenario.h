@@ -12,6 +12,10 @@
 #include "gyrolab/reduction/gyro/tumble.h"
 #include "gyrolab/sim/simulator.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct TumbleScenario {
@@ -30,6 +34,7 @@ struct TumbleScenario {
 TumbleScenario DefaultTumbleScenario();
 
 // Throws ConfigError "file:line:column: key: what is wrong".
+TumbleScenario ParseTumbleScenario(const scenario::ScenarioDocument& doc);
 TumbleScenario ParseTumbleScenario(std::string_view text, const std::string& source);
 
 }  // namespace gyrolab::jobs

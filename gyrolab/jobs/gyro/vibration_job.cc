@@ -101,14 +101,11 @@ Figures RunVibrationJob(const VibrationScenario& s) {
   return figures;
 }
 
-JobOutput RunVibrationScenario(std::string_view text, const std::string& source,
+JobOutput RunVibrationScenario(const scenario::ScenarioDocument& doc,
                                std::optional<std::uint64_t> seed) {
-  VibrationScenario scenario = ParseVibrationScenario(text, source);
+  VibrationScenario scenario = ParseVibrationScenario(doc);
   if (seed) scenario.seed = scenario.random.seed = *seed;
-  JobOutput out;
-  out.name = scenario.name;
-  out.procedure = "vibration";
-  out.seed = scenario.seed;
+  JobOutput out = StartJobOutput(scenario.name, "vibration", scenario.seed);
   out.figures = RunVibrationJob(scenario);
   if (scenario.shaker_test.enabled) {  // the gyro on the shaker: procedure, record, reduction
     ShakerTestOutcome shaker = RunShakerTest(scenario);

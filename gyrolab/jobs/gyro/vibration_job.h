@@ -18,11 +18,15 @@
 #include "gyrolab/jobs/gyro/vibration_scenario.h"
 #include "gyrolab/jobs/job_registry.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 Figures RunVibrationJob(const VibrationScenario& scenario);
 
-JobOutput RunVibrationScenario(std::string_view text, const std::string& source,
+JobOutput RunVibrationScenario(const scenario::ScenarioDocument& doc,
                                std::optional<std::uint64_t> seed);
 
 }  // namespace gyrolab::jobs

@@ -5,6 +5,7 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/scenario/document.h"
 #include "gyrolab/scenario/sections.h"
 #include "gyrolab/scenario/toml_reader.h"
 
@@ -59,13 +60,13 @@ VibrationScenario DefaultVibrationScenario() {
 }
 
 VibrationScenario ParseVibrationScenario(std::string_view text, const std::string& source) {
-  const toml::table root = scenario::ParseToml(text, source);
+  return ParseVibrationScenario(scenario::ParseScenarioDocument(text, source));
+}
+
+VibrationScenario ParseVibrationScenario(const scenario::ScenarioDocument& doc) {
   VibrationScenario s = DefaultVibrationScenario();
-  scenario::TomlTableReader top(&root, "", source);
-  scenario::ScenarioHeader header{s.name, "vibration", s.seed};
-  scenario::ReadScenarioHeader(top.Table("scenario"), "vibration", header);
-  s.name = header.name;
-  s.seed = header.seed;
+  scenario::TomlTableReader top = doc.Reader();
+  scenario::ReadSharedSections(top, "vibration", s.name, s.seed);
   scenario::ReadGyro(top.Table("gyro"), s.gyro);
   scenario::TomlTableReader b = top.Table("bearings");
   if (b.present()) {
@@ -74,7 +75,7 @@ VibrationScenario ParseVibrationScenario(std::string_view text, const std::strin
                      scenario::Rule::kPositive);
     scenario::ReadSi(b, "radial_stiffness_N_per_m", u::N / u::m, s.bearings.radial_stiffness,
                      scenario::Rule::kPositive);
-    if (auto v = b.Number("damping_ratio")) {
+    if (auto v = b.Number("damping_ratio", s.bearings.damping_ratio)) {
       if (!(*v > 0 && *v < 1)) b.Fail("damping_ratio", "must be > 0 and < 1");
       s.bearings.damping_ratio = *v;
     }
@@ -87,12 +88,12 @@ VibrationScenario ParseVibrationScenario(std::string_view text, const std::strin
     scenario::ReadSi(v, "static_load_g", u::g0, s.static_load, scenario::Rule::kNonNegative);
     scenario::ReadSi(v, "sine_amplitude_g", u::g0, s.sine.sine_amplitude,
                      scenario::Rule::kNonNegative);
-    if (auto x = v.Number("sine_frequency_hz")) {
+    if (auto x = v.Number("sine_frequency_hz", s.sine.sine_frequency_hz)) {
       if (!(*x > 0 && *x <= 5000)) v.Fail("sine_frequency_hz", "must be > 0 and <= 5000 Hz");
       s.sine.sine_frequency_hz = *x;
     }
     if (auto x = v.String("psd")) s.random.psd = ParsePsd(v, "psd", *x);
-    if (auto x = v.Number("random_resolution_hz")) {
+    if (auto x = v.Number("random_resolution_hz", s.random.random_resolution_hz)) {
       if (!(*x >= 1 && *x <= 100)) v.Fail("random_resolution_hz", "must be 1 to 100 Hz");
       s.random.random_resolution_hz = *x;
     }
@@ -102,7 +103,7 @@ VibrationScenario ParseVibrationScenario(std::string_view text, const std::strin
     scenario::ReadSi(v, "coning_amplitude_sa_urad", u::urad, s.coning.angular_amplitude[2],
                      scenario::Rule::kNonNegative);
     scenario::ReadSi(v, "coning_phase_deg", u::deg, s.coning.angular_phase[2]);
-    if (auto x = v.Number("coning_frequency_hz")) {
+    if (auto x = v.Number("coning_frequency_hz", s.coning.angular_frequency_hz)) {
       if (!(*x > 0 && *x <= 200)) v.Fail("coning_frequency_hz", "must be > 0 and <= 200 Hz");
       s.coning.angular_frequency_hz = *x;
     }

@@ -14,6 +14,10 @@
 #include "gyrolab/jobs/gyro/vibration_shaker_run.h"
 #include "gyrolab/lab/vibration_profile.h"
 
+namespace gyrolab::scenario {
+struct ScenarioDocument;
+}  // namespace gyrolab::scenario
+
 namespace gyrolab::jobs {
 
 struct VibrationScenario {
@@ -31,6 +35,7 @@ struct VibrationScenario {
 };
 
 VibrationScenario DefaultVibrationScenario();
+VibrationScenario ParseVibrationScenario(const scenario::ScenarioDocument& doc);
 VibrationScenario ParseVibrationScenario(std::string_view text, const std::string& source);
 
 }  // namespace gyrolab::jobs

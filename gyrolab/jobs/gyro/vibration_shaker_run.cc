@@ -15,6 +15,7 @@
 #include "gyrolab/procedures/catalog/vibration.h"
 #include "gyrolab/records/six_position.h"
 #include "gyrolab/reduction/gyro/vibration_drift.h"
+#include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
 
 namespace gyrolab::jobs {
@@ -26,14 +27,14 @@ namespace u = gyrolab::units;
 
 void ReadShakerTest(scenario::TomlTableReader t, ShakerTestSettings& s) {
   if (!t.present()) return;
-  if (auto v = t.Boolean("enabled")) s.enabled = *v;
-  if (auto v = t.NumberArray("sine_frequencies_hz")) {
+  if (auto v = t.Boolean("enabled", s.enabled)) s.enabled = *v;
+  if (auto v = t.NumberArray("sine_frequencies_hz", s.sine_frequencies_hz)) {
     for (double f : *v) {
       if (!(f > 0 && f <= 2000)) t.Fail("sine_frequencies_hz", "each must be > 0 and <= 2000 Hz");
     }
     s.sine_frequencies_hz = *v;
   }
-  if (auto v = t.Boolean("random")) s.random = *v;
+  if (auto v = t.Boolean("random", s.random)) s.random = *v;
   for (auto [key, value] : {std::pair{"ia", &s.ia}, std::pair{"oa", &s.oa}}) {
     if (auto v = t.String(key)) {
       if (!records::ParseDirection(*v)) t.Fail(key, "must be N, E, S, W, Up or Down");
@@ -105,7 +106,7 @@ ShakerTestOutcome RunShakerTest(const VibrationScenario& s) {
   run.simulator.step_ns = static_cast<TimeNs>(std::llround(1e9 / st.sample_rate_hz));
   run.readouts = {{"torquer_current", 0, "torquer_current"}};
   run.truth = {{"random_drift", 0, "true_random_drift_rad_per_s"}};
-  earth::Site site = earth::Site::AtDegrees(40.88, -74.26, 100.0);
+  earth::Site site = scenario::LabSite();
   ShakerTestOutcome out;
   out.record =
       procedures::RunVibrationTest(o, instruments::BuildModelEquationGyro(gyro, "gyro"), site, run);

@@ -2,6 +2,7 @@
 // HA: at dial angle φ the specific force in case axes is g (sin φ, cos φ, 0) — the tilt test
 // of handbook pp. 56-58 — and the metered force-coil current is the static capture of rung 1.
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -24,7 +25,7 @@ TEST(AccelDividingHead, MeteredCurrentIsTheStaticCaptureAtEachDialAngle) {
   head.geometry.case_ia_t = Eigen::Vector3d(1, 0, 0);  // IA north at dial 0
   head.geometry.case_oa_t = Eigen::Vector3d(0, 1, 0);  // PA up at dial 0: HA = IA × PA east
   head.dial_error_offset = (2.0 * units::arcsec).si();
-  const double angles[] = {0.0, 1.5707963267948966, 3.141592653589793, -1.5707963267948966, 0.5};
+  const double angles[] = {0.0, std::numbers::pi / 2, std::numbers::pi, -std::numbers::pi / 2, 0.5};
   for (int rung : {1, 3}) {
     const lab::TestRig rig = lab::Mount(instruments::BuildPendulousAccel(p, rung, "accel"),
                                         std::make_shared<lab::DividingHead>("head", head),

@@ -15,6 +15,7 @@
 #include "gyrolab/jobs/accel/accel_frequency_response_job.h"
 #include "gyrolab/reduction/accel/capture_limits.h"
 #include "gyrolab/reduction/accel/frequency_response.h"
+#include "gyrolab/scenario/document.h"
 
 namespace gyrolab::jobs {
 namespace {
@@ -95,7 +96,8 @@ threshold_ug = 0.0
 [test]
 frequencies_hz = [20, 200, 450, 700, 800, 1000]
 )";
-  const JobOutput out = RunAccelFrequencyResponseScenario(text, "noisy.toml", std::nullopt);
+  const JobOutput out = RunAccelFrequencyResponseScenario(
+      scenario::ParseScenarioDocument(text, "noisy.toml"), std::nullopt);
   for (const char* name :
        {"frequency_response.resonant_rise", "frequency_response.flat_band_gain"}) {
     const Figure& f = Named(out.figures, name);

@@ -12,7 +12,9 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/reduction/accel/sled_record.h"
+#include "gyrolab/scenario/document.h"
 #include "gyrolab/scenario/sections.h"
 
 namespace gyrolab::jobs {
@@ -91,7 +93,7 @@ TEST(AccelSledJob, CountedTelemetryIsWithin4SigmaExceptTheLimitCycleBiasOfK0) {
 TEST(AccelSledJob, CrossAxisTermsAreAbsorbedAndSeparatedByA180DegreeRoll) {
   AccelSledScenario s = Short(1);
   s.vms.timing_error_s = 0.0;
-  s.sled.ia_pitch = 3.0 * std::numbers::pi / 180.0;
+  s.sled.ia_pitch = 3.0 * units::kRadiansPerDegree;
   s.accelerometer.m0 = 200e-6;  // along PA: f_PA = 0 on the sled, no effect at roll 0
   s.accelerometer.m1 = 30e-6 / kG;
   s.accelerometer.n0 = -100e-6;  // 100 µg per g along HA: K0' = K0 + 100 µg/cos θ
@@ -126,7 +128,7 @@ TEST(AccelSledJob, CrossAxisTermsAreAbsorbedAndSeparatedByA180DegreeRoll) {
 TEST(AccelSledJob, TheWrittenRecordReducesToTheRunsFigures) {
   const std::string path = std::string(GYROLAB_SOURCE_DIR) + "/scenarios/accel_sled.toml";
   const std::string text = scenario::ReadScenarioText(path);
-  const JobOutput run = RunAccelSledScenario(text, path, 3);
+  const JobOutput run = RunAccelSledScenario(scenario::ParseScenarioDocument(text, path), 3);
   ASSERT_EQ(run.record_file_name, "sled_record.csv");
   std::stringstream csv(run.record_file_text);
   const reduction::SledRecord record = reduction::ParseSledRecordCsv(csv, "sled_record.csv");

@@ -21,7 +21,7 @@ namespace {
 
 namespace u = gyrolab::units;
 namespace ra = gyrolab::reduction::accel;
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = u::kRadiansPerDegree;
 
 // A clean instrument (no axis errors, threshold, noise) and short dwells: 20 ms records hold
 // whole cycles (at least 2) of multiples of 50 Hz from 100 Hz.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 
 namespace gyrolab::jobs {
 namespace {
@@ -33,7 +34,7 @@ TEST(FaultSignatureJob, AHealthyGyroIsSilentAndWarmFluidIsFound) {
   s.diagnosis.anisoelastic_limit = 0.005;
   EXPECT_TRUE(RunFaultSignature(s).diagnosis.findings.empty());
   s.faults.flotation.temperature_offset_K = 2.0;
-  s.faults.flotation.drift_per_kelvin = 0.025 * 3.14159265358979 / 180.0 / 3600.0;
+  s.faults.flotation.drift_per_kelvin = 0.025 * units::kRadiansPerDegree / 3600.0;
   EXPECT_TRUE(RunFaultSignature(s).diagnosis.Has("flotation-temperature"));
 }
 

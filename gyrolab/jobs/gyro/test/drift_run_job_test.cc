@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/jobs/job_registry.h"
 #include "gyrolab/scenario/sections.h"
 
@@ -99,7 +100,7 @@ TEST(DriftRunJob, GyroSectionReadsTurnOnBiasAndErrorMechanisms) {
       "taut_wire_bias_dyne_cm = 2.0\nfriction_torque_dyne_cm = 5.0\n"
       "pickoff_reaction_offset_mrad = 1.5\n",
       "g.toml");
-  EXPECT_NEAR(s.gyro.turn_on_bias_sigma, 0.01 * 3.141592653589793 / 180 / 3600, 1e-18);
+  EXPECT_NEAR(s.gyro.turn_on_bias_sigma, 0.01 * units::kRadiansPerDegree / 3600, 1e-18);
   EXPECT_NEAR(s.gyro.mechanisms.taut_wire_bias, 2e-7, 1e-20);
   EXPECT_NEAR(s.gyro.mechanisms.friction_torque, 5e-7, 1e-20);
   EXPECT_NEAR(s.gyro.mechanisms.pickoff_null_offset, 1.5e-3, 1e-18);

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/jobs/job_registry.h"
 #include "gyrolab/records/csv.h"
 #include "gyrolab/scenario/sections.h"
@@ -123,7 +124,7 @@ TEST(RateTableJob, PivotStictionSetsThresholdAndResolutionWithTruth) {
   RateTableScenario s = Short(false);
   s.procedure.resolution_steps = s.procedure.threshold_steps;
   s.procedure.input_limit_rates.clear();
-  const double dph = std::numbers::pi / 180.0 / 3600.0;
+  const double dph = units::kRadiansPerDegree / 3600.0;
   const double w = 0.012 * dph;
   s.gyro.mechanisms.stiction_torque = w * s.gyro.AngularMomentum();
   const RateTableJobResult r = RunRateTableJob(s);

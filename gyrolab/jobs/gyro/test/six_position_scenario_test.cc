@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrolab/core/error.h"
+#include "gyrolab/core/units.h"
 #include "gyrolab/io/atomic_file.h"
 #include "gyrolab/io/json_output.h"
 
@@ -72,7 +73,7 @@ TEST(SixPositionScenario, KeysInEngineeringUnitsLandInSi) {
       "[gyro]\nfixed_drift_deg_per_h = 1.0\nmass_unbalance_ia_deg_per_h_per_g = 1.0\n"
       "float_inertia_g_cm2 = 1000\ncharacteristic_time_ms = 4\n",
       "s.toml");
-  const double deg_per_h = M_PI / 180.0 / 3600.0;  // closed form of 1 °/h in rad/s
+  const double deg_per_h = units::kRadiansPerDegree / 3600.0;  // closed form of 1 °/h in rad/s
   EXPECT_NEAR(s.gyro.fixed_drift, deg_per_h, 1e-20);
   EXPECT_NEAR(s.gyro.mass_unbalance_ia, deg_per_h / 9.80665, 1e-20);
   EXPECT_NEAR(s.gyro.float_inertia, 1e-4, 1e-18);  // 1000 g·cm² = 1e-4 kg·m²

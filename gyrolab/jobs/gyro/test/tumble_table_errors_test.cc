@@ -82,7 +82,7 @@ TEST(TumbleTableErrors, EncoderErrorMovesTheFirstHarmonicIntoTheMeanAndTheSecond
   TumbleScenario s = QuietShipped();
   const auto axis = lab::TumbleAxis::kEquatorial;
   const auto ideal = Coefficients(RunTumble(s, axis, 1));
-  const double e = 100.0 * u::arcsec.si(), psi = 30.0 * std::numbers::pi / 180.0;
+  const double e = 100.0 * u::arcsec.si(), psi = 30.0 * u::kRadiansPerDegree;
   TumbleScenario t = s;
   t.table.encoder_error = e;
   t.table.encoder_error_phase = psi;

@@ -7,6 +7,7 @@
 #include "gyrolab/jobs/accel/accel_vibration_job.h"
 
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -20,7 +21,7 @@ namespace {
 
 namespace u = gyrolab::units;
 namespace ra = gyrolab::reduction::accel;
-constexpr double kDeg = units::kRadiansPerDegree;
+constexpr double kDeg = u::kRadiansPerDegree;
 
 // A clean instrument (no axis errors, threshold, noise) and short dwells: 20 ms records hold
 // whole cycles (at least 2) of multiples of 50 Hz from 100 Hz.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -123,7 +124,7 @@ TEST(RateTableJob, PivotStictionSetsThresholdAndResolutionWithTruth) {
   RateTableScenario s = Short(false);
   s.procedure.resolution_steps = s.procedure.threshold_steps;
   s.procedure.input_limit_rates.clear();
-  const double dph = units::deg_per_h.si();
+  const double dph = units::kRadiansPerDegree / 3600.0;
   const double w = 0.012 * dph;
   s.gyro.mechanisms.stiction_torque = w * s.gyro.AngularMomentum();
   const RateTableJobResult r = RunRateTableJob(s);

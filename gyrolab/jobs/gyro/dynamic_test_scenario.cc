@@ -19,23 +19,38 @@ namespace u = gyrolab::units;
 
 }  // namespace
 
+RateGyroDynamics ReadRateGyroDynamics(scenario::TomlTableReader& t,
+                                      instruments::RateGyroParameters& g) {
+  if (auto v = t.String("name", g.name)) g.name = *v;
+  RateGyroDynamics d{g.AngularMomentum(), g.NaturalFrequency() / (2 * std::numbers::pi),
+                     g.DampingRatio()};
+  scenario::ReadSi(t, "angular_momentum_g_cm2_per_s", u::g_cm2_per_s, d.h,
+                   scenario::Rule::kPositive);
+  if (auto v = t.Number("natural_frequency_hz", d.fn_hz)) {
+    if (!(*v > 0 && *v < 2000)) t.Fail("natural_frequency_hz", "must be in (0, 2000) Hz");
+    d.fn_hz = *v;
+  }
+  if (auto v = t.Number("damping_ratio", d.zeta)) {
+    if (!(*v > 0 && *v < 5)) t.Fail("damping_ratio", "must be in (0, 5) (fraction of critical)");
+    d.zeta = *v;
+  }
+  return d;
+}
+
+void SetRateGyroDynamics(const RateGyroDynamics& d, double friction_threshold,
+                         instruments::RateGyroParameters& g) {
+  g.motor.wheel_inertia_kg_m2 = d.h / g.motor.SpinRate();
+  const double wn = 2 * std::numbers::pi * d.fn_hz;
+  g.gimbal_inertia = g.spring / (wn * wn);
+  g.damping = 2 * d.zeta * std::sqrt(g.gimbal_inertia * g.spring);
+  g.friction_torque = d.h * friction_threshold;
+}
+
 // [rate_gyro]: H, natural frequency, damping ratio, stops and input limit set J, B, K.
 void ReadRateGyro(scenario::TomlTableReader t, instruments::RateGyroParameters& g) {
   if (!t.present()) return;
-  if (auto v = t.String("name", g.name)) g.name = *v;
-  double h = g.AngularMomentum();
-  double fn = g.NaturalFrequency() / (2 * std::numbers::pi);
-  double zeta = g.DampingRatio();
   double limit = g.InputLimit();
-  scenario::ReadSi(t, "angular_momentum_g_cm2_per_s", u::g_cm2_per_s, h, scenario::Rule::kPositive);
-  if (auto v = t.Number("natural_frequency_hz", fn)) {
-    if (!(*v > 0 && *v < 2000)) t.Fail("natural_frequency_hz", "must be in (0, 2000) Hz");
-    fn = *v;
-  }
-  if (auto v = t.Number("damping_ratio", zeta)) {
-    if (!(*v > 0 && *v < 5)) t.Fail("damping_ratio", "must be in (0, 5) (fraction of critical)");
-    zeta = *v;
-  }
+  const RateGyroDynamics dynamics = ReadRateGyroDynamics(t, g);
   scenario::ReadSi(t, "stop_angle_deg", u::deg, g.stop_angle, scenario::Rule::kPositive);
   scenario::ReadSi(t, "input_limit_deg_per_s", u::deg_per_s, limit, scenario::Rule::kPositive);
   double threshold = g.FrictionThreshold();
@@ -61,12 +76,8 @@ void ReadRateGyro(scenario::TomlTableReader t, instruments::RateGyroParameters& 
   scenario::ReadSi(t, "noise_period_ms", u::ms, g.noise_period_s, scenario::Rule::kPositive);
   t.Finish();
   // K = H ω_limit / θ_stop (stops reached at the input limit), J = K/ω_n², B = 2ζ√(JK).
-  g.motor.wheel_inertia_kg_m2 = h / g.motor.SpinRate();
-  g.spring = h * limit / g.stop_angle;
-  const double wn = 2 * std::numbers::pi * fn;
-  g.gimbal_inertia = g.spring / (wn * wn);
-  g.damping = 2 * zeta * std::sqrt(g.gimbal_inertia * g.spring);
-  g.friction_torque = h * threshold;
+  g.spring = dynamics.h * limit / g.stop_angle;
+  SetRateGyroDynamics(dynamics, threshold, g);
   try {
     g.Validate();
   } catch (const ParameterError& e) {

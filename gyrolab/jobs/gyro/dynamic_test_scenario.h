@@ -39,6 +39,21 @@ DynamicTestScenario DefaultDynamicTestScenario(const std::string& procedure);
 // mass-unbalance scenario (rate_gyro_mass_unbalance_scenario.h).
 void ReadRateGyro(scenario::TomlTableReader t, instruments::RateGyroParameters& g);
 
+// The gimbal dynamics keys the rate gyro and the rate switch share: name,
+// angular_momentum_g_cm2_per_s (H), natural_frequency_hz in (0, 2000) and damping_ratio in
+// (0, 5), starting from the values of `g`.
+struct RateGyroDynamics {
+  double h;      // H, kg·m²/s
+  double fn_hz;  // ω_n / 2π
+  double zeta;   // fraction of critical
+};
+RateGyroDynamics ReadRateGyroDynamics(scenario::TomlTableReader& t,
+                                      instruments::RateGyroParameters& g);
+// With the spring K already in `g`: J = K/ω_n², B = 2ζ√(JK) (second-order gimbal, p. 7), the
+// wheel inertia H/ω_spin, and the friction torque H·(friction threshold rate).
+void SetRateGyroDynamics(const RateGyroDynamics& d, double friction_threshold,
+                         instruments::RateGyroParameters& g);
+
 // `procedure` is the dispatching [scenario] procedure. Throws ConfigError "file:line:column:
 // key: what is wrong".
 DynamicTestScenario ParseDynamicTestScenario(const scenario::ScenarioDocument& doc,

@@ -7,6 +7,7 @@
 
 #include "gyrolab/core/error.h"
 #include "gyrolab/core/units.h"
+#include "gyrolab/jobs/gyro/dynamic_test_scenario.h"
 #include "gyrolab/scenario/document.h"
 #include "gyrolab/scenario/lab_site.h"
 #include "gyrolab/scenario/sections.h"
@@ -23,20 +24,8 @@ constexpr auto kDegPerMinPerS = u::deg_per_min / u::s;
 void ReadRateSwitch(scenario::TomlTableReader t, instruments::RateSwitchParameters& s) {
   if (!t.present()) return;
   instruments::RateGyroParameters& g = s.gimbal;
-  if (auto v = t.String("name", g.name)) g.name = *v;
-  double h = g.AngularMomentum();
-  double fn = g.NaturalFrequency() / (2 * std::numbers::pi);
-  double zeta = g.DampingRatio();
   double close_angle = s.CloseAngle();
-  scenario::ReadSi(t, "angular_momentum_g_cm2_per_s", u::g_cm2_per_s, h, scenario::Rule::kPositive);
-  if (auto v = t.Number("natural_frequency_hz", fn)) {
-    if (!(*v > 0 && *v < 2000)) t.Fail("natural_frequency_hz", "must be in (0, 2000) Hz");
-    fn = *v;
-  }
-  if (auto v = t.Number("damping_ratio", zeta)) {
-    if (!(*v > 0 && *v < 5)) t.Fail("damping_ratio", "must be in (0, 5) (fraction of critical)");
-    zeta = *v;
-  }
+  const RateGyroDynamics dynamics = ReadRateGyroDynamics(t, g);
   scenario::ReadSi(t, "close_rate_deg_per_min", u::deg_per_min, s.close_rate,
                    scenario::Rule::kPositive);
   scenario::ReadSi(t, "open_rate_deg_per_min", u::deg_per_min, s.open_rate,
@@ -59,12 +48,8 @@ void ReadRateSwitch(scenario::TomlTableReader t, instruments::RateSwitchParamete
   scenario::ReadSi(t, "load_current_A", u::A, s.load_current_A, scenario::Rule::kNonNegative);
   scenario::ReadSi(t, "sample_period_ms", u::ms, s.sample_period_s, scenario::Rule::kPositive);
   t.Finish();
-  g.motor.wheel_inertia_kg_m2 = h / g.motor.SpinRate();
-  g.spring = h * s.close_rate / close_angle;
-  const double wn = 2 * std::numbers::pi * fn;
-  g.gimbal_inertia = g.spring / (wn * wn);
-  g.damping = 2 * zeta * std::sqrt(g.gimbal_inertia * g.spring);
-  g.friction_torque = h * threshold;
+  g.spring = dynamics.h * s.close_rate / close_angle;
+  SetRateGyroDynamics(dynamics, threshold, g);
   try {
     s.Validate();
   } catch (const ParameterError& e) {
